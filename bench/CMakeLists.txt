@@ -1,0 +1,5 @@
+grounded_subdirectories()
+file(GLOB bench_cmake CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(f ${bench_cmake})
+  include(${f})
+endforeach()

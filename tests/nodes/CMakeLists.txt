@@ -1,0 +1,2 @@
+# One folder per node family, mirroring nodes/.
+grounded_subdirectories()
