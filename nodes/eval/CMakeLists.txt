@@ -1,0 +1,1 @@
+grounded_algorithm_library(FAMILY eval DEPS Eigen3::Eigen)
