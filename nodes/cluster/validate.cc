@@ -1,0 +1,26 @@
+#include "nodes/cluster/validate.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace grounded::cluster {
+
+void require_finite(const Eigen::MatrixXd& m, const std::string& name) {
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      const double v = m(r, c);
+      if (std::isfinite(v)) continue;
+      throw std::invalid_argument(name + ": " + (std::isnan(v) ? "NaN" : "infinite value") +
+                                  " at row " + std::to_string(r) + ", column " + std::to_string(c));
+    }
+  }
+}
+
+void require_square(const Eigen::MatrixXd& m, const std::string& name) {
+  if (m.rows() != m.cols()) {
+    throw std::invalid_argument(name + ": must be square, got " + std::to_string(m.rows()) + " x " +
+                                std::to_string(m.cols()));
+  }
+}
+
+}  // namespace grounded::cluster
