@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "nodes/cluster/ncut.h"
 #include "nodes/cluster/xmeans.h"
 #include "nodes/eval/rng.h"
 
@@ -46,5 +47,40 @@ void BM_XMeans(benchmark::State& state) {
   state.counters["k"] = k;
 }
 BENCHMARK(BM_XMeans)->Args({2000, 2})->Args({10000, 33})->Unit(benchmark::kMillisecond);
+
+// Gaussian similarity of 2000 points in 2-D around 5 centres, as an NW-score
+// similarity would be after exp(-cost / sigma).
+void BM_RecursiveNcut(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd p = blobs(n, 2, 5, 3);
+  Eigen::MatrixXd W(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) W(i, j) = std::exp(-(p.row(i) - p.row(j)).squaredNorm() / 8.0);
+  }
+  int k = 0;
+  for (auto _ : state) {
+    const auto r = grounded::cluster::recursive_ncut(W);
+    k = r.k;
+    benchmark::DoNotOptimize(r.labels.data());
+  }
+  state.counters["k"] = k;
+}
+BENCHMARK(BM_RecursiveNcut)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+// The eigen-solve alone, Lanczos versus Eigen's dense solver, at n = 2000.
+void BM_SecondEigenpair(benchmark::State& state) {
+  const int n = 2000;
+  const Eigen::MatrixXd p = blobs(n, 2, 5, 3);
+  Eigen::MatrixXd W(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) W(i, j) = i == j ? 0.0 : std::exp(-(p.row(i) - p.row(j)).squaredNorm() / 8.0);
+  }
+  const int dense_limit = state.range(0) ? n : 0;
+  for (auto _ : state) {
+    const auto e = grounded::cluster::second_eigenpair(W, {.dense_limit = dense_limit});
+    benchmark::DoNotOptimize(e.x.data());
+  }
+}
+BENCHMARK(BM_SecondEigenpair)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
