@@ -1,0 +1,104 @@
+#include "sim/render/cameras.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace grounded::sim {
+namespace {
+
+// Streams of a camera's seed: colour noise and depth noise must not share random numbers.
+constexpr std::uint64_t kColourSeedSalt = 0x636f6c6f7572ULL, kDepthSeedSalt = 0x6465707468ULL;
+
+cv::Mat render_colour(Rasterizer& rasterizer, const SceneView& scene, const CameraModel& camera,
+                      const ColourNoiseOptions& noise, const ColourNoise& pixel_noise, bool add_noise,
+                      std::uint64_t seed, std::uint64_t frame) {
+  RenderOptions ro;
+  ro.depth = false;
+  if (add_noise) {
+    const LightingGains g = lighting_jitter(noise, seed, frame);
+    ro.light_scale = g.light;
+    ro.ambient_scale = g.ambient;
+  }
+  cv::Mat colour = rasterizer.render(scene, camera, ro).colour;
+  if (add_noise) pixel_noise.apply(colour, frame);
+  return colour;
+}
+
+}  // namespace
+
+ColourCamera::ColourCamera(const ColourCameraOptions& options)
+    : options_(options), rasterizer_(options.tessellation), noise_(options.noise, options.seed ^ kColourSeedSalt) {
+  validate_camera(options.camera, "colour_camera.camera");
+}
+
+cv::Mat ColourCamera::capture(const SceneView& scene, std::uint64_t frame) {
+  return capture(scene, options_.camera.world_from_camera, frame);
+}
+
+cv::Mat ColourCamera::capture(const SceneView& scene, const Eigen::Isometry3d& pose, std::uint64_t frame) {
+  CameraModel cam = options_.camera;
+  cam.world_from_camera = pose;
+  return render_colour(rasterizer_, scene, cam, options_.noise, noise_, options_.add_noise,
+                       options_.seed ^ kColourSeedSalt, frame);
+}
+
+ZCam::ZCam(const ZCamOptions& options)
+    : options_(options),
+      rasterizer_(options.tessellation),
+      colour_noise_(options.colour_noise, options.seed ^ kColourSeedSalt) {
+  validate_camera(options.colour, "zcam.colour");
+  if (options.depth_width <= 0 || options.depth_width > options.colour.width)
+    throw std::invalid_argument("zcam.depth_width: must be in 1..colour.width, got " +
+                                std::to_string(options.depth_width));
+  if (options.depth_height <= 0 || options.depth_height > options.colour.height)
+    throw std::invalid_argument("zcam.depth_height: must be in 1..colour.height, got " +
+                                std::to_string(options.depth_height));
+}
+
+CameraModel ZCam::depth_camera(const Eigen::Isometry3d& pose) const {
+  const CameraModel& c = options_.colour;
+  CameraModel d = c;
+  const double sx = static_cast<double>(options_.depth_width) / c.width;
+  const double sy = static_cast<double>(options_.depth_height) / c.height;
+  d.width = options_.depth_width;
+  d.height = options_.depth_height;
+  d.fx = c.fx * sx;
+  d.fy = c.fy * sy;
+  // Pixel centres at integer coordinates: the edge of the image (-0.5) must stay the edge.
+  d.cx = (c.cx + 0.5) * sx - 0.5;
+  d.cy = (c.cy + 0.5) * sy - 0.5;
+  d.world_from_camera = pose;
+  return d;
+}
+
+RgbdFrame ZCam::capture(const SceneView& scene, std::uint64_t frame) {
+  return capture(scene, options_.colour.world_from_camera, frame);
+}
+
+RgbdFrame ZCam::capture(const SceneView& scene, const Eigen::Isometry3d& pose, std::uint64_t frame) {
+  RgbdFrame out;
+  CameraModel colour_cam = options_.colour;
+  colour_cam.world_from_camera = pose;
+  out.colour = render_colour(rasterizer_, scene, colour_cam, options_.colour_noise, colour_noise_,
+                             options_.add_noise, options_.seed ^ kColourSeedSalt, frame);
+  RenderOptions ro;
+  ro.colour = false;
+  cv::Mat clean = rasterizer_.render(scene, depth_camera(pose), ro).depth;
+  if (options_.add_noise) {
+    out.depth = clean.clone();
+    apply_depth_noise(clean, out.depth, options_.depth_noise, options_.seed ^ kDepthSeedSalt, frame);
+  } else {
+    out.depth = clean;
+  }
+  return out;
+}
+
+cv::Mat render_body_ids(Rasterizer& rasterizer, const SceneView& scene, const CameraModel& camera) {
+  RenderOptions ro;
+  ro.colour = false;
+  ro.depth = false;
+  ro.body_ids = true;
+  return rasterizer.render(scene, camera, ro).body_id;
+}
+
+}  // namespace grounded::sim

@@ -1,0 +1,397 @@
+#include "sim/render/rasterizer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace grounded::sim {
+namespace {
+
+constexpr int kSubpixelBits = 8;  // vertex positions snap to 1/256 pixel
+constexpr std::int64_t kSubpixel = 1 << kSubpixelBits;
+constexpr double kGuardBandPx = 4096;  // triangles reaching beyond this are clipped in 3D first
+
+std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
+  std::int64_t q = n / d;
+  if ((n % d != 0) && (n < 0)) --q;
+  return q;
+}
+
+[[noreturn]] void fail(const std::string& field, const std::string& what) {
+  throw std::invalid_argument(field + ": " + what);
+}
+
+bool finite(const Eigen::Isometry3d& t) { return t.matrix().allFinite(); }
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+void check_non_negative(const std::string& field, double v) {
+  if (!std::isfinite(v)) fail(field, "not finite (" + number(v) + ")");
+  if (v < 0) fail(field, "negative (" + number(v) + ")");
+}
+
+// sRGB transfer function (IEC 61966-2-1), tabulated over [0, 1] on 4096 steps.
+struct SrgbTable {
+  std::array<std::uint8_t, 4097> srgb{}, linear{};
+  SrgbTable() {
+    for (int i = 0; i <= 4096; ++i) {
+      const double c = i / 4096.0;
+      const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+      srgb[i] = static_cast<std::uint8_t>(std::lround(std::clamp(s, 0.0, 1.0) * 255));
+      linear[i] = static_cast<std::uint8_t>(std::lround(c * 255));
+    }
+  }
+};
+const SrgbTable& srgb_table() {
+  static const SrgbTable table;  // immutable after construction (thread-safe static init)
+  return table;
+}
+
+std::uint8_t encode(float linear_value, bool srgb) {
+  const int i = static_cast<int>(std::clamp(linear_value, 0.f, 1.f) * 4096.f + 0.5f);
+  return srgb ? srgb_table().srgb[i] : srgb_table().linear[i];
+}
+
+// A clipping plane in the camera frame: keep points with n . p + d >= 0.
+struct Plane {
+  Eigen::Vector3f n;
+  float d;
+  float eval(const Eigen::Vector3f& p) const { return n.dot(p) + d; }
+};
+
+// Sutherland-Hodgman against one plane; polygons here have at most 3 + number of planes vertices.
+int clip_polygon(const Eigen::Vector3f* in, int count, const Plane& plane, Eigen::Vector3f* out) {
+  int m = 0;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3f& a = in[i];
+    const Eigen::Vector3f& b = in[(i + 1) % count];
+    const float da = plane.eval(a), db = plane.eval(b);
+    if (da >= 0) out[m++] = a;
+    if ((da >= 0) != (db >= 0)) out[m++] = a + (b - a) * (da / (da - db));
+  }
+  return m;
+}
+
+struct ScreenVertex {
+  std::int64_t x, y;  // fixed point, 1/256 pixel
+  double inv_z;
+};
+
+// Everything the span loop needs about one triangle's destination.
+struct Target {
+  int width, height;
+  float* inverse_depth;
+  cv::Mat* colour;  // nullptr: depth only
+  cv::Mat* ids;     // nullptr: no mask
+  std::array<std::uint8_t, 3> bgr;
+  int body_id;
+};
+
+// Incremental exact floor(N_j / D) for N_j = N_0 + j * S (D > 0).
+struct FloorStepper {
+  std::int64_t q, r, sq, sr, d;
+  void init(std::int64_t n0, std::int64_t s, std::int64_t divisor) {
+    d = divisor;
+    q = floor_div(n0, d);
+    r = n0 - q * d;
+    sq = floor_div(s, d);
+    sr = s - sq * d;
+  }
+  void step() {
+    q += sq;
+    r += sr;
+    if (r >= d) {
+      r -= d;
+      ++q;
+    }
+  }
+};
+
+template <bool kColour, bool kIds>
+void draw_triangle(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, const Target& t) {
+  std::int64_t area = (v1.x - v0.x) * (v2.y - v0.y) - (v1.y - v0.y) * (v2.x - v0.x);
+  if (area == 0) return;
+  if (area < 0) {
+    std::swap(v1, v2);
+    area = -area;
+  }
+  const std::int64_t min_y = std::min({v0.y, v1.y, v2.y}), max_y = std::max({v0.y, v1.y, v2.y});
+  const std::int64_t min_x = std::min({v0.x, v1.x, v2.x}), max_x = std::max({v0.x, v1.x, v2.x});
+  const std::int64_t row_begin = std::max<std::int64_t>(0, -floor_div(-min_y, kSubpixel));
+  const std::int64_t row_end = std::min<std::int64_t>(t.height - 1, floor_div(max_y, kSubpixel));
+  const std::int64_t col_begin = std::max<std::int64_t>(0, -floor_div(-min_x, kSubpixel));
+  const std::int64_t col_end = std::min<std::int64_t>(t.width - 1, floor_div(max_x, kSubpixel));
+  if (row_begin > row_end || col_begin > col_end) return;
+
+  // 1/z is affine in image coordinates; its plane from the snapped vertex positions.
+  const double ax = static_cast<double>(v1.x - v0.x), ay = static_cast<double>(v1.y - v0.y);
+  const double bx = static_cast<double>(v2.x - v0.x), by = static_cast<double>(v2.y - v0.y);
+  const double dz1 = v1.inv_z - v0.inv_z, dz2 = v2.inv_z - v0.inv_z;
+  const double inv_area = 1.0 / static_cast<double>(area);
+  const double gx = (dz1 * by - dz2 * ay) * inv_area * kSubpixel;  // d(1/z)/du per pixel
+  const double gy = (dz2 * ax - dz1 * bx) * inv_area * kSubpixel;  // d(1/z)/dv per pixel
+  const double g0 = v0.inv_z - gx * (static_cast<double>(v0.x) / kSubpixel) - gy * (static_cast<double>(v0.y) / kSubpixel);
+  const float gx_f = static_cast<float>(gx);
+
+  // Edge functions E(X, Y) = A X + B Y + C >= bias, one per edge, bias from the tie rule: a
+  // pixel centre exactly on an edge belongs to the triangle whose edge has A > 0, or A == 0 and
+  // B > 0, so exactly one of two triangles sharing the edge draws it.
+  FloorStepper lower[3], upper[3];
+  int n_lower = 0, n_upper = 0;
+  struct Flat {
+    std::int64_t b, c, bias;
+  } flat[3];
+  int n_flat = 0;
+  const ScreenVertex* vs[3] = {&v0, &v1, &v2};
+  for (int e = 0; e < 3; ++e) {
+    const ScreenVertex& a = *vs[e];
+    const ScreenVertex& b = *vs[(e + 1) % 3];
+    const std::int64_t A = a.y - b.y, B = b.x - a.x, C = -A * a.x - B * a.y;
+    const std::int64_t bias = (A > 0 || (A == 0 && B > 0)) ? 0 : 1;
+    const std::int64_t k0 = B * kSubpixel * row_begin + C;  // K_j = A*0 + B*Y_j + C
+    const std::int64_t ks = B * kSubpixel;
+    if (A > 0) {  // column >= ceil((bias - K) / (256 A))
+      const std::int64_t d = A * kSubpixel;
+      lower[n_lower++].init(bias - k0 + d - 1, -ks, d);
+    } else if (A < 0) {  // column <= floor((K - bias) / (-256 A))
+      upper[n_upper++].init(k0 - bias, ks, -A * kSubpixel);
+    } else {
+      flat[n_flat++] = {B, C, bias};
+    }
+  }
+
+  for (std::int64_t row = row_begin; row <= row_end; ++row) {
+    std::int64_t lo = col_begin, hi = col_end;
+    for (int k = 0; k < n_lower; ++k) {
+      lo = std::max(lo, lower[k].q);
+      lower[k].step();
+    }
+    for (int k = 0; k < n_upper; ++k) {
+      hi = std::min(hi, upper[k].q);
+      upper[k].step();
+    }
+    for (int k = 0; k < n_flat; ++k) {
+      if (flat[k].b * kSubpixel * row + flat[k].c < flat[k].bias) hi = -1;
+    }
+    if (lo > hi) continue;
+    const float base = static_cast<float>(g0 + gy * static_cast<double>(row));
+    float* z = t.inverse_depth + row * t.width;
+    std::uint8_t* c = kColour ? t.colour->ptr<std::uint8_t>(static_cast<int>(row)) : nullptr;
+    std::int32_t* id = kIds ? t.ids->ptr<std::int32_t>(static_cast<int>(row)) : nullptr;
+    for (std::int64_t col = lo; col <= hi; ++col) {
+      const float w = base + gx_f * static_cast<float>(col);
+      if (w > z[col]) {
+        z[col] = w;
+        if constexpr (kColour) {
+          c[3 * col] = t.bgr[0];
+          c[3 * col + 1] = t.bgr[1];
+          c[3 * col + 2] = t.bgr[2];
+        }
+        if constexpr (kIds) id[col] = t.body_id;
+      }
+    }
+  }
+}
+
+using DrawFn = void (*)(ScreenVertex, ScreenVertex, ScreenVertex, const Target&);
+
+double bounding_radius(const Primitive& p) {
+  switch (p.shape) {
+    case Primitive::Shape::Box: return p.half_extents.norm();
+    case Primitive::Shape::Cylinder: return std::hypot(p.radius, 0.5 * p.length);
+    case Primitive::Shape::Sphere: return p.radius;
+    case Primitive::Shape::Capsule: return p.radius + 0.5 * p.length;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void validate_camera(const CameraModel& c, const char* name) {
+  const std::string n = name;
+  if (c.width <= 0 || c.width > 16384) fail(n + ".width", "must be in 1..16384, got " + std::to_string(c.width));
+  if (c.height <= 0 || c.height > 16384) fail(n + ".height", "must be in 1..16384, got " + std::to_string(c.height));
+  if (!(std::isfinite(c.fx) && c.fx > 0)) fail(n + ".fx", "must be a positive focal length, got " + number(c.fx));
+  if (!(std::isfinite(c.fy) && c.fy > 0)) fail(n + ".fy", "must be a positive focal length, got " + number(c.fy));
+  if (!std::isfinite(c.cx)) fail(n + ".cx", "not finite");
+  if (!std::isfinite(c.cy)) fail(n + ".cy", "not finite");
+  if (!(std::isfinite(c.near_m) && c.near_m > 0)) fail(n + ".near_m", "must be > 0, got " + number(c.near_m));
+  if (!(std::isfinite(c.far_m) && c.far_m > c.near_m))
+    fail(n + ".far_m", "must be finite and > near_m, got " + number(c.far_m));
+  if (!finite(c.world_from_camera)) fail(n + ".world_from_camera", "not finite");
+}
+
+void validate_scene(const SceneView& s) {
+  for (std::size_t i = 0; i < s.primitives.size(); ++i) {
+    const Primitive& p = s.primitives[i];
+    const std::string f = "scene.primitives[" + std::to_string(i) + "]";
+    if (!finite(p.world_from_local)) fail(f + ".world_from_local", "not finite");
+    switch (p.shape) {
+      case Primitive::Shape::Box:
+        for (int k = 0; k < 3; ++k) check_non_negative(f + ".half_extents[" + std::to_string(k) + "]", p.half_extents[k]);
+        break;
+      case Primitive::Shape::Cylinder:
+      case Primitive::Shape::Capsule:
+        check_non_negative(f + ".length", p.length);
+        [[fallthrough]];
+      case Primitive::Shape::Sphere:
+        check_non_negative(f + ".radius", p.radius);
+        break;
+      default:
+        fail(f + ".shape", "unknown shape " + std::to_string(static_cast<int>(p.shape)));
+    }
+    if (!p.rgb.allFinite()) fail(f + ".rgb", "not finite");
+  }
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    const std::string f = "scene.lights[" + std::to_string(i) + "]";
+    const double norm = s.lights[i].direction_world.norm();
+    if (!std::isfinite(norm) || norm == 0) fail(f + ".direction_world", "must be a finite non-zero vector");
+    if (!std::isfinite(s.lights[i].intensity)) fail(f + ".intensity", "not finite");
+  }
+  if (!std::isfinite(s.ambient)) fail("scene.ambient", "not finite");
+  if (!s.background_rgb.allFinite()) fail("scene.background_rgb", "not finite");
+}
+
+Rasterizer::Rasterizer(const TessellationOptions& tessellation) : templates_(tessellation) {}
+
+RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam, const RenderOptions& options) {
+  validate_camera(cam);
+  validate_scene(scene);
+  stats_ = {};
+  const int w = cam.width, h = cam.height;
+  const float far_inv = static_cast<float>(1.0 / cam.far_m);
+  inverse_depth_.assign(static_cast<std::size_t>(w) * h, far_inv);  // farther than far_m never wins
+
+  RenderedImages out;
+  if (options.colour) {
+    const Eigen::Vector3f& bg = scene.background_rgb;
+    out.colour.create(h, w, CV_8UC3);
+    out.colour.setTo(cv::Scalar(encode(bg.z(), options.srgb), encode(bg.y(), options.srgb), encode(bg.x(), options.srgb)));
+  }
+  if (options.body_ids) out.body_id = cv::Mat(h, w, CV_32S, cv::Scalar(-1));
+
+  const Eigen::Isometry3d camera_from_world = cam.world_from_camera.inverse(Eigen::Isometry);
+  std::vector<std::pair<Eigen::Vector3f, float>> lights;  // travel direction in camera frame, intensity
+  for (const Light& l : scene.lights)
+    lights.emplace_back((camera_from_world.linear() * l.direction_world.normalized()).cast<float>(),
+                        l.intensity * options.light_scale);
+
+  // Frustum planes through the outer pixel edges, in the camera frame (scaled, unnormalised).
+  const float fx = static_cast<float>(cam.fx), fy = static_cast<float>(cam.fy);
+  const float cx = static_cast<float>(cam.cx), cy = static_cast<float>(cam.cy);
+  const auto side_planes = [&](float margin) {
+    return std::array<Plane, 4>{Plane{{fx, 0, cx + 0.5f + margin}, 0}, Plane{{-fx, 0, w - 0.5f - cx + margin}, 0},
+                                Plane{{0, fy, cy + 0.5f + margin}, 0}, Plane{{0, -fy, h - 0.5f - cy + margin}, 0}};
+  };
+  const std::array<Plane, 4> view = side_planes(0);
+  const std::array<Plane, 4> guard = side_planes(static_cast<float>(kGuardBandPx));
+  const Plane near_plane{{0, 0, 1}, static_cast<float>(-cam.near_m)};
+  const Plane far_plane{{0, 0, -1}, static_cast<float>(cam.far_m)};
+
+  Target target{w, h, inverse_depth_.data(), options.colour ? &out.colour : nullptr,
+                options.body_ids ? &out.body_id : nullptr, {0, 0, 0}, -1};
+  DrawFn draw = options.colour ? (options.body_ids ? &draw_triangle<true, true> : &draw_triangle<true, false>)
+                               : (options.body_ids ? &draw_triangle<false, true> : &draw_triangle<false, false>);
+
+  const auto project = [&](const Eigen::Vector3f& p) {
+    const double iz = 1.0 / static_cast<double>(p.z());
+    const double u = cam.fx * p.x() * iz + cam.cx, v = cam.fy * p.y() * iz + cam.cy;
+    return ScreenVertex{std::llround(u * kSubpixel), std::llround(v * kSubpixel), iz};
+  };
+
+  for (const Primitive& prim : scene.primitives) {
+    const Eigen::Isometry3d camera_from_local = camera_from_world * prim.world_from_local;
+    // Cull whole primitives by their bounding sphere.
+    const Eigen::Vector3f centre = camera_from_local.translation().cast<float>();
+    const float radius = static_cast<float>(bounding_radius(prim));
+    bool outside = near_plane.eval(centre) < -radius || far_plane.eval(centre) < -radius;
+    for (const Plane& p : view) outside = outside || p.eval(centre) < -radius * p.n.norm();
+    if (outside) continue;
+
+    const auto& triangles = templates_.vertices(prim, local_);
+    const Eigen::Matrix3f rot = camera_from_local.linear().cast<float>();
+    camera_.resize(local_.size());
+    for (std::size_t i = 0; i < local_.size(); ++i) camera_[i] = rot * local_[i] + centre;
+    stats_.triangles_in += static_cast<std::int64_t>(triangles.size());
+    target.body_id = prim.body_id;
+
+    for (const auto& tri : triangles) {
+      const Eigen::Vector3f& p0 = camera_[tri[0]];
+      const Eigen::Vector3f& p1 = camera_[tri[1]];
+      const Eigen::Vector3f& p2 = camera_[tri[2]];
+      const Eigen::Vector3f normal = (p1 - p0).cross(p2 - p0);
+      if (normal.dot(p0) >= 0) continue;  // back face (or edge-on): the camera sits at the origin
+
+      // Outcodes: bit k set when a vertex is outside plane k (near, far, 4 view sides, 4 guard sides).
+      unsigned codes[3];
+      const Eigen::Vector3f* ps[3] = {&p0, &p1, &p2};
+      for (int v = 0; v < 3; ++v) {
+        unsigned code = 0;
+        if (near_plane.eval(*ps[v]) < 0) code |= 1u;
+        if (far_plane.eval(*ps[v]) < 0) code |= 2u;
+        for (int k = 0; k < 4; ++k) {
+          if (view[k].eval(*ps[v]) < 0) code |= 4u << k;
+          if (guard[k].eval(*ps[v]) < 0) code |= 64u << k;
+        }
+        codes[v] = code;
+      }
+      if (codes[0] & codes[1] & codes[2]) continue;  // entirely outside one plane
+      ++stats_.triangles_drawn;
+
+      if (options.colour) {
+        const Eigen::Vector3f n = normal.normalized();
+        float intensity = scene.ambient * options.ambient_scale;
+        for (const auto& [dir, strength] : lights) intensity += strength * std::max(0.f, -n.dot(dir));
+        const Eigen::Vector3f c = prim.rgb * intensity;
+        target.bgr = {encode(c.z(), options.srgb), encode(c.y(), options.srgb), encode(c.x(), options.srgb)};
+      }
+
+      const unsigned any = codes[0] | codes[1] | codes[2];
+      if ((any & (1u | (0xfu << 6))) == 0) {  // in front of the near plane and inside the guard band
+        draw(project(p0), project(p1), project(p2), target);
+        continue;
+      }
+      Eigen::Vector3f poly_a[12], poly_b[12];
+      poly_a[0] = p0, poly_a[1] = p1, poly_a[2] = p2;
+      int n = 3;
+      Eigen::Vector3f* cur = poly_a;
+      Eigen::Vector3f* nxt = poly_b;
+      if (any & 1u) {
+        n = clip_polygon(cur, n, near_plane, nxt);
+        std::swap(cur, nxt);
+      }
+      for (int k = 0; k < 4 && n >= 3; ++k) {
+        if (!(any & (64u << k))) continue;
+        n = clip_polygon(cur, n, guard[k], nxt);
+        std::swap(cur, nxt);
+      }
+      if (n < 3) continue;
+      const ScreenVertex s0 = project(cur[0]);
+      ScreenVertex prev = project(cur[1]);
+      for (int k = 2; k < n; ++k) {
+        const ScreenVertex next = project(cur[k]);
+        draw(s0, prev, next, target);
+        prev = next;
+      }
+    }
+  }
+
+  if (options.depth) {
+    out.depth.create(h, w, CV_32F);
+    for (int r = 0; r < h; ++r) {
+      const float* z = inverse_depth_.data() + static_cast<std::size_t>(r) * w;
+      float* d = out.depth.ptr<float>(r);
+      for (int c = 0; c < w; ++c) d[c] = z[c] > far_inv ? 1.f / z[c] : 0.f;
+    }
+  }
+  return out;
+}
+
+}  // namespace grounded::sim

@@ -1,0 +1,71 @@
+// Headless, deterministic software rasteriser for the simulated cameras (issue 5, "Sensors").
+//
+// Draws a SceneView through a pinhole CameraModel into OpenCV images, without a GPU:
+//   - primitives are tessellated (boxes exactly, curved shapes as fine polygons, tessellation.h);
+//   - triangles are clipped against the near plane (and a guard band), back faces culled, and
+//     covered pixels found exactly with integer edge functions on a 1/256-pixel grid with a
+//     consistent tie rule, so that shared edges have neither gaps nor double coverage;
+//   - visibility by a z-buffer of 1/z (exact for perspective), first-drawn wins on ties;
+//   - Lambert shading with ambient, one colour per triangle (flat shading):
+//       I = ambient + sum_k intensity_k * max(0, -n . direction_k),  colour = rgb * I, clamped.
+// A pixel is sampled at its centre; pixel (u, v) has its centre at image coordinates (u, v), the
+// OpenCV convention, so a camera-frame point (x, y, z) lands at (fx x / z + cx, fy y / z + cy).
+//
+// Determinism: the output depends only on the inputs (bit-identical across runs and processes).
+// Thread-safety: a Rasterizer keeps scratch buffers; use one per thread. The returned images are
+// freshly allocated and owned by the caller.
+#pragma once
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "sim/render/scene.h"
+#include "sim/render/tessellation.h"
+
+namespace grounded::sim {
+
+struct RenderOptions {
+  bool colour = true;     // fill RenderedImages::colour: CV_8UC3, BGR
+  bool depth = true;      // fill RenderedImages::depth: CV_32F, metres along the optical axis (z), 0 = missing
+  bool body_ids = false;  // fill RenderedImages::body_id: CV_32S, Primitive::body_id, -1 = background
+  bool srgb = true;       // encode the linear shaded colour as sRGB (what a camera delivers); else linear * 255
+  float light_scale = 1;    // multiplies every Light::intensity (per-frame lighting jitter)
+  float ambient_scale = 1;  // multiplies SceneView::ambient
+};
+
+struct RenderedImages {
+  cv::Mat colour;   // empty unless RenderOptions::colour
+  cv::Mat depth;    // empty unless RenderOptions::depth; 0 where nothing lies within [near_m, far_m]
+  cv::Mat body_id;  // empty unless RenderOptions::body_ids (ground truth for tests only)
+};
+
+struct RenderStats {
+  std::int64_t triangles_in = 0;     // triangles of all primitives that survived primitive culling
+  std::int64_t triangles_drawn = 0;  // triangles that reached the rasteriser (front-facing, in view)
+};
+
+class Rasterizer {
+ public:
+  explicit Rasterizer(const TessellationOptions& tessellation = {});
+
+  // Throws std::invalid_argument naming the offending field (e.g. "scene.primitives[3].radius")
+  // for NaN/inf poses or sizes, negative sizes, zero light directions and bad camera intrinsics.
+  RenderedImages render(const SceneView& scene, const CameraModel& camera, const RenderOptions& options = {});
+
+  const RenderStats& last_stats() const { return stats_; }
+  const ShapeTemplates& templates() const { return templates_; }
+
+ private:
+  ShapeTemplates templates_;
+  RenderStats stats_;
+  std::vector<float> inverse_depth_;        // z-buffer of 1/z, row-major
+  std::vector<Eigen::Vector3f> local_;      // scratch: one primitive's local vertices
+  std::vector<Eigen::Vector3f> camera_;     // scratch: the same in the camera frame
+};
+
+// Checks the scene and camera as render() does (throws std::invalid_argument).
+void validate_scene(const SceneView& scene);
+void validate_camera(const CameraModel& camera, const char* name = "camera");
+
+}  // namespace grounded::sim

@@ -1,0 +1,124 @@
+#include "sim/render/sensor_noise.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sim/render/counter_rng.h"
+
+namespace grounded::sim {
+namespace {
+
+// Stream ids: each noise source draws from its own stream of the seed.
+constexpr std::uint64_t kStreamLighting = 1, kStreamColourRows = 2, kStreamColourTable = 3, kStreamDepth = 4,
+                        kStreamDropout = 5;
+constexpr std::size_t kTableSize = 1 << 16;
+
+void check(bool ok, const std::string& field, const std::string& what) {
+  if (!ok) throw std::invalid_argument(field + ": " + what);
+}
+
+}  // namespace
+
+LightingGains lighting_jitter(const ColourNoiseOptions& o, std::uint64_t seed, std::uint64_t frame) {
+  check(std::isfinite(o.light_jitter) && o.light_jitter >= 0, "colour_noise.light_jitter", "must be >= 0");
+  const auto gain = [&](std::uint64_t which) {
+    const double n = approx_normal(stream_key(seed, kStreamLighting, 2 * frame + which));
+    return static_cast<float>(std::clamp(1.0 + o.light_jitter * n, 0.5, 1.5));
+  };
+  return {gain(0), gain(1)};
+}
+
+ColourNoise::ColourNoise(const ColourNoiseOptions& o, std::uint64_t seed) : seed_(seed) {
+  check(std::isfinite(o.pixel_sigma) && o.pixel_sigma >= 0, "colour_noise.pixel_sigma", "must be >= 0");
+  check(o.pixel_sigma <= 30, "colour_noise.pixel_sigma", "must be <= 30 levels");
+  enabled_ = o.pixel_sigma > 0;
+  if (!enabled_) return;
+  table_.resize(kTableSize);
+  for (std::size_t i = 0; i < kTableSize; ++i) {
+    const double v = o.pixel_sigma * approx_normal(stream_key(seed, kStreamColourTable, i));
+    table_[i] = static_cast<std::int8_t>(std::clamp<long>(std::lround(v), -127, 127));
+  }
+}
+
+void ColourNoise::apply(cv::Mat& bgr, std::uint64_t frame) const {
+  check(bgr.type() == CV_8UC3, "colour image", "must be CV_8UC3");
+  if (!enabled_) return;
+  const int n = bgr.cols * 3;
+  check(static_cast<std::size_t>(n) < kTableSize / 2, "colour image", "too wide for the noise table");
+  for (int r = 0; r < bgr.rows; ++r) {
+    const std::uint64_t bits = stream_key(seed_, kStreamColourRows, frame * 65536u + static_cast<std::uint64_t>(r));
+    const std::int8_t* noise = table_.data() + bits % (kTableSize - static_cast<std::size_t>(n));
+    std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
+    for (int i = 0; i < n; ++i) p[i] = static_cast<std::uint8_t>(std::clamp(p[i] + noise[i], 0, 255));
+  }
+}
+
+cv::Mat depth_edges(const cv::Mat& clean, const DepthNoiseOptions& o) {
+  check(clean.type() == CV_32F, "depth image", "must be CV_32F");
+  check(o.edge_width_px >= 1 && o.edge_width_px <= 16, "depth_noise.edge_width_px", "must be in 1..16");
+  check(std::isfinite(o.edge_jump_m) && o.edge_jump_m > 0, "depth_noise.edge_jump_m", "must be > 0");
+  const int h = clean.rows, w = clean.cols;
+  const float jump = static_cast<float>(o.edge_jump_m);
+  cv::Mat edges(h, w, CV_8U, cv::Scalar(0));
+  // Mark both pixels of every horizontal and vertical neighbour pair that straddles a
+  // discontinuity (or a valid/missing boundary).
+  const auto differs = [jump](float a, float b) { return (a == 0) != (b == 0) || std::fabs(a - b) > jump; };
+  for (int r = 0; r < h; ++r) {
+    const float* d = clean.ptr<float>(r);
+    const float* below = r + 1 < h ? clean.ptr<float>(r + 1) : nullptr;
+    std::uint8_t* e = edges.ptr<std::uint8_t>(r);
+    std::uint8_t* e_below = r + 1 < h ? edges.ptr<std::uint8_t>(r + 1) : nullptr;
+    for (int c = 0; c < w; ++c) {
+      if (c + 1 < w && differs(d[c], d[c + 1])) e[c] = e[c + 1] = 255;
+      if (below && differs(d[c], below[c])) e[c] = e_below[c] = 255;
+    }
+  }
+  if (o.edge_width_px > 1) {
+    const int k = 2 * (o.edge_width_px - 1) + 1;
+    cv::Mat grown(h, w, CV_8U, cv::Scalar(0));
+    // Square dilation, written out to keep sim/render free of imgproc-specific border rules.
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c) {
+        if (!edges.at<std::uint8_t>(r, c)) continue;
+        for (int dr = -(k / 2); dr <= k / 2; ++dr)
+          for (int dc = -(k / 2); dc <= k / 2; ++dc) {
+            const int rr = r + dr, cc = c + dc;
+            if (rr >= 0 && rr < h && cc >= 0 && cc < w) grown.at<std::uint8_t>(rr, cc) = 255;
+          }
+      }
+    edges = grown;
+  }
+  return edges;
+}
+
+void apply_depth_noise(const cv::Mat& clean, cv::Mat& depth, const DepthNoiseOptions& o, std::uint64_t seed,
+                       std::uint64_t frame) {
+  check(depth.type() == CV_32F, "depth image", "must be CV_32F");
+  check(clean.size() == depth.size(), "clean depth image", "must have the size of the depth image");
+  check(std::isfinite(o.sigma_m) && o.sigma_m >= 0, "depth_noise.sigma_m", "must be >= 0");
+  check(std::isfinite(o.max_abs_m) && o.max_abs_m >= 0, "depth_noise.max_abs_m", "must be >= 0");
+  check(o.edge_dropout >= 0 && o.edge_dropout <= 1, "depth_noise.edge_dropout", "must be in [0, 1]");
+  const cv::Mat edges = depth_edges(clean, o);
+  const int h = depth.rows, w = depth.cols;
+  const std::uint64_t frame_base = frame * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+  const std::uint64_t dropout_stream = stream_base(seed, kStreamDropout), noise_stream = stream_base(seed, kStreamDepth);
+  for (int r = 0; r < h; ++r) {
+    float* d = depth.ptr<float>(r);
+    const std::uint8_t* e = edges.ptr<std::uint8_t>(r);
+    for (int c = 0; c < w; ++c) {
+      if (d[c] == 0) continue;  // nothing to measure: stays missing
+      const std::uint64_t pixel = frame_base + static_cast<std::uint64_t>(r) * w + c;
+      if (e[c] && unit_double(mix64(dropout_stream ^ pixel)) < o.edge_dropout) {
+        d[c] = 0;
+        continue;
+      }
+      const double n = std::clamp(o.sigma_m * approx_normal(mix64(noise_stream ^ pixel)), -o.max_abs_m,
+                                  o.max_abs_m);
+      d[c] = std::max(1e-4f, d[c] + static_cast<float>(n));
+    }
+  }
+}
+
+}  // namespace grounded::sim
