@@ -1,0 +1,30 @@
+// k-way partitioning of a weighted undirected graph with METIS 5.1 (Karypis &
+// Kumar 1998), the graph partitioner behind CSPA and MCLA (consensus.h).
+// METIS minimises the weight of cut edges subject to parts of (nearly) equal
+// vertex weight: recursive bisection keeps parts within 0.1 % of the target,
+// k-way within 3 % (METIS's default imbalance).
+// Determinism: METIS's own generator is seeded from `seed`; the same graph and
+// seed give the same partition. Thread-safe (METIS keeps no global state).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace grounded::cluster {
+
+enum class MetisScheme { recursive, kway };  // METIS_PartGraphRecursive / METIS_PartGraphKway
+
+struct WeightedEdge {
+  int a = 0, b = 0;  // vertices, a != b; each undirected edge listed once
+  long weight = 1;   // positive integer weight
+};
+
+// Returns a part in 0..k-1 per vertex. k is clamped to [1, n]. Vertices without
+// edges are placed by METIS for balance. vertex_weights empty = all 1.
+// Throws std::invalid_argument for a bad edge or weight, std::runtime_error
+// when METIS reports an error.
+std::vector<int> partition_graph(int n, const std::vector<WeightedEdge>& edges, int k,
+                                 MetisScheme scheme, std::uint64_t seed,
+                                 const std::vector<long>& vertex_weights = {});
+
+}  // namespace grounded::cluster
