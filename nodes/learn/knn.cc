@@ -1,0 +1,74 @@
+// k-NN: Cover & Hart 1967; conventions of sklearn.neighbors (brute force,
+// uniform weights). See knn.h.
+#include "nodes/learn/knn.h"
+
+#include "nodes/learn/check.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace grounded::learn {
+namespace {
+
+void check_k(const Eigen::MatrixXd& train, int k) {
+  if (k < 1 || k > train.rows())
+    throw std::invalid_argument("knn: k must be in 1.." + std::to_string(train.rows()) + " (training rows), got " +
+                                std::to_string(k));
+}
+
+}  // namespace
+
+std::vector<int> nearest_neighbors(const Eigen::MatrixXd& train, const Eigen::Ref<const Eigen::RowVectorXd>& query,
+                                   int k) {
+  check_k(train, k);
+  if (query.size() != train.cols())
+    throw std::invalid_argument("knn: query has " + std::to_string(query.size()) + " features, training rows have " +
+                                std::to_string(train.cols()));
+  std::vector<double> dist(static_cast<std::size_t>(train.rows()));
+  for (Eigen::Index i = 0; i < train.rows(); ++i) {
+    double s = 0;
+    for (Eigen::Index j = 0; j < train.cols(); ++j) {
+      const double d = train(i, j) - query(j);
+      s += d * d;
+    }
+    dist[std::size_t(i)] = s;
+  }
+  std::vector<int> order(dist.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::partial_sort(order.begin(), order.begin() + k, order.end(), [&](int a, int b) {
+    return dist[std::size_t(a)] != dist[std::size_t(b)] ? dist[std::size_t(a)] < dist[std::size_t(b)] : a < b;
+  });
+  order.resize(std::size_t(k));
+  return order;
+}
+
+std::vector<int> knn_predict(const Eigen::MatrixXd& train, std::span<const int> labels, const Eigen::MatrixXd& queries,
+                             int k) {
+  if (labels.size() != std::size_t(train.rows()))
+    throw std::invalid_argument("knn: " + std::to_string(labels.size()) + " labels for " +
+                                std::to_string(train.rows()) + " training rows");
+  if (queries.cols() != train.cols())
+    throw std::invalid_argument("knn: queries have " + std::to_string(queries.cols()) + " features, training rows have " +
+                                std::to_string(train.cols()));
+  check_k(train, k);
+  check_finite(train, "knn: training data");
+  check_finite(queries, "knn: queries");
+  std::vector<int> out(static_cast<std::size_t>(queries.rows()));
+  for (Eigen::Index q = 0; q < queries.rows(); ++q) {
+    std::map<int, int> votes;  // ordered: the first maximum is the smallest label
+    for (int i : nearest_neighbors(train, queries.row(q), k)) ++votes[labels[std::size_t(i)]];
+    int best = 0, best_votes = -1;
+    for (const auto& [label, n] : votes)
+      if (n > best_votes) {
+        best = label;
+        best_votes = n;
+      }
+    out[std::size_t(q)] = best;
+  }
+  return out;
+}
+
+}  // namespace grounded::learn
