@@ -1,0 +1,1 @@
+grounded_add_bench(bench_signal SOURCES spectrogram_bench.cc som_bench.cc LIBS grounded_audio grounded_sequence)
