@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "nodes/cluster/consensus.h"
 #include "nodes/cluster/ncut.h"
 #include "nodes/cluster/xmeans.h"
 #include "nodes/eval/rng.h"
@@ -82,5 +83,49 @@ void BM_SecondEigenpair(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SecondEigenpair)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// 12 categorisations of n objects (the thesis's 12 behaviour-modality
+// combinations): noisy copies of a 2-class truth with 2..4 clusters each, 5 %
+// of labels missing; supra-consensus over p = 2..10 with all three methods.
+std::vector<std::vector<int>> twelve_labelings(int n) {
+  Rng rng(11);
+  std::vector<std::vector<int>> out;
+  for (int q = 0; q < 12; ++q) {
+    const int k = 2 + q % 3;
+    std::vector<int> l(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      int v = (i % 2) * (k - 1) + (i % 2 == 0 && k == 4 && i % 3 == 0 ? 1 : 0);
+      if (uniform01(rng) < 0.15) v = static_cast<int>(grounded::eval::uniform_below(rng, static_cast<std::uint64_t>(k)));
+      if (uniform01(rng) < 0.05) v = -1;
+      l[i] = v;
+    }
+    out.push_back(l);
+  }
+  return out;
+}
+
+void BM_Consensus(benchmark::State& state) {
+  const auto labelings = twelve_labelings(static_cast<int>(state.range(0)));
+  double anmi = 0.0;
+  for (auto _ : state) {
+    const auto r = grounded::cluster::consensus(labelings);
+    anmi = r.anmi;
+    benchmark::DoNotOptimize(r.labels.data());
+  }
+  state.counters["anmi"] = anmi;
+}
+BENCHMARK(BM_Consensus)->Arg(20)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+// One method alone at p = 2..10 on 2000 objects, to see where the time goes.
+void BM_ConsensusMethod(benchmark::State& state) {
+  const auto labelings = twelve_labelings(2000);
+  const auto method = static_cast<grounded::cluster::ConsensusMethod>(state.range(0));
+  state.SetLabel(grounded::cluster::to_string(method));
+  for (auto _ : state) {
+    const auto r = grounded::cluster::consensus(labelings, {.methods = {method}});
+    benchmark::DoNotOptimize(r.labels.data());
+  }
+}
+BENCHMARK(BM_ConsensusMethod)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "nodes/cluster/consensus.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,6 +18,12 @@ struct Ensemble {
   std::vector<int> active;                  // object ids labelled by some labelling
   std::vector<int> local;                   // object -> index in active, or -1
   std::vector<std::vector<int>> clusters;   // members (active indices) of every cluster
+};
+
+// Graphs that do not depend on p, built once per consensus() call.
+struct Graphs {
+  std::optional<CsrGraph> coassociation;  // CSPA
+  std::optional<CsrGraph> meta;           // MCLA
 };
 
 Ensemble build(const std::vector<std::vector<int>>& labelings) {
@@ -51,7 +58,7 @@ std::vector<int> to_objects(const Ensemble& e, const std::vector<int>& part) {
   return labels;
 }
 
-std::vector<int> cspa(const Ensemble& e, int k, const ConsensusOptions& o) {
+CsrGraph coassociation_graph(const Ensemble& e) {
   const auto m = static_cast<Eigen::Index>(e.active.size());
   // Co-association counts; upper triangle only.
   Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> together =
@@ -69,7 +76,12 @@ std::vector<int> cspa(const Ensemble& e, int k, const ConsensusOptions& o) {
       if (together(i, j) > 0) edges.push_back({static_cast<int>(i), static_cast<int>(j), together(i, j)});
     }
   }
-  return partition_graph(static_cast<int>(m), edges, k, o.metis, o.seed);
+  return make_csr(static_cast<int>(m), edges);
+}
+
+std::vector<int> cspa(const Ensemble& e, Graphs& graphs, int k, const ConsensusOptions& o) {
+  if (!graphs.coassociation) graphs.coassociation = coassociation_graph(e);
+  return partition_graph(*graphs.coassociation, k, o.metis, o.seed);
 }
 
 std::vector<int> hgpa(const Ensemble& e, int k, const ConsensusOptions& o) {
@@ -79,13 +91,18 @@ std::vector<int> hgpa(const Ensemble& e, int k, const ConsensusOptions& o) {
   return partition_hypergraph(h, k, {.imbalance = o.hgpa_imbalance, .seed = o.seed});
 }
 
-std::vector<int> mcla(const Ensemble& e, int k, const ConsensusOptions& o) {
-  const int c = static_cast<int>(e.clusters.size());
-  const int m = static_cast<int>(e.active.size());
-  std::vector<std::vector<int>> clusters_of(static_cast<std::size_t>(m));
-  for (int j = 0; j < c; ++j) {
-    for (int a : e.clusters[j]) clusters_of[a].push_back(j);
+std::vector<std::vector<int>> clusters_of_objects(const Ensemble& e) {
+  std::vector<std::vector<int>> clusters_of(e.active.size());
+  for (std::size_t j = 0; j < e.clusters.size(); ++j) {
+    for (int a : e.clusters[j]) clusters_of[a].push_back(static_cast<int>(j));
   }
+  return clusters_of;
+}
+
+// Meta-graph of the clusters, binary Jaccard weights scaled by 10^4.
+CsrGraph meta_graph(const Ensemble& e) {
+  const int c = static_cast<int>(e.clusters.size());
+  const std::vector<std::vector<int>> clusters_of = clusters_of_objects(e);
   Eigen::MatrixXi inter = Eigen::MatrixXi::Zero(c, c);
   for (const auto& cs : clusters_of) {
     for (std::size_t x = 0; x < cs.size(); ++x) {
@@ -101,7 +118,15 @@ std::vector<int> mcla(const Ensemble& e, int k, const ConsensusOptions& o) {
       if (w > 0) edges.push_back({a, b, w});
     }
   }
-  const std::vector<int> meta = partition_graph(c, edges, k, o.metis, o.seed);
+  return make_csr(c, edges);
+}
+
+std::vector<int> mcla(const Ensemble& e, Graphs& graphs, int k, const ConsensusOptions& o) {
+  if (!graphs.meta) graphs.meta = meta_graph(e);
+  const int c = static_cast<int>(e.clusters.size());
+  const int m = static_cast<int>(e.active.size());
+  const std::vector<std::vector<int>> clusters_of = clusters_of_objects(e);
+  const std::vector<int> meta = partition_graph(*graphs.meta, k, o.metis, o.seed);
   const int parts = c == 0 ? 0 : *std::max_element(meta.begin(), meta.end()) + 1;
   std::vector<double> meta_size(static_cast<std::size_t>(parts), 0.0);
   for (int j = 0; j < c; ++j) meta_size[meta[j]] += 1.0;
@@ -150,11 +175,12 @@ void check(const std::vector<std::vector<int>>& labelings, const ConsensusOption
   if (o.methods.empty()) throw std::invalid_argument("methods: need at least one of cspa, hgpa, mcla");
 }
 
-std::vector<int> run_method(const Ensemble& e, ConsensusMethod method, int k, const ConsensusOptions& o) {
+std::vector<int> run_method(const Ensemble& e, Graphs& graphs, ConsensusMethod method, int k,
+                            const ConsensusOptions& o) {
   switch (method) {
-    case ConsensusMethod::cspa: return to_objects(e, cspa(e, k, o));
+    case ConsensusMethod::cspa: return to_objects(e, cspa(e, graphs, k, o));
     case ConsensusMethod::hgpa: return to_objects(e, hgpa(e, k, o));
-    case ConsensusMethod::mcla: return to_objects(e, mcla(e, k, o));
+    case ConsensusMethod::mcla: return to_objects(e, mcla(e, graphs, k, o));
   }
   return {};
 }
@@ -192,12 +218,14 @@ double average_nmi(const std::vector<int>& labels, const std::vector<std::vector
 std::vector<int> consensus_candidate(const std::vector<std::vector<int>>& labelings,
                                      ConsensusMethod method, int k, const ConsensusOptions& o) {
   check(labelings, o);
-  return run_method(build(labelings), method, k, o);
+  Graphs graphs;
+  return run_method(build(labelings), graphs, method, k, o);
 }
 
 ConsensusResult consensus(const std::vector<std::vector<int>>& labelings, const ConsensusOptions& o) {
   check(labelings, o);
   const Ensemble e = build(labelings);
+  Graphs graphs;
   ConsensusResult r;
   const int k_hi = std::min(o.k_max, std::max(1, static_cast<int>(e.active.size())));
   bool have = false;
@@ -206,7 +234,7 @@ ConsensusResult consensus(const std::vector<std::vector<int>>& labelings, const 
       ConsensusCandidate c;
       c.method = method;
       c.k = k;
-      c.labels = run_method(e, method, k, o);
+      c.labels = run_method(e, graphs, method, k, o);
       c.anmi = average_nmi(c.labels, labelings, o.weight_anmi_by_labelled);
       if (!have || c.anmi > r.anmi) {
         have = true;
