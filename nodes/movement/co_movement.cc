@@ -19,13 +19,8 @@ CoMovement co_movement(const Eigen::MatrixXd& block_track, const Eigen::MatrixXd
     throw std::invalid_argument("co_movement: movement signals (" + std::to_string(block_moving.size()) + ", " +
                                 std::to_string(object_moving.size()) + " frames) do not match the tracks (" +
                                 std::to_string(block_track.rows()) + " frames)");
-  for (const auto* track : {&block_track, &object_track})
-    for (Eigen::Index r = 0; r < track->rows(); ++r)
-      for (Eigen::Index c = 0; c < track->cols(); ++c)
-        if (!std::isfinite((*track)(r, c)))
-          throw std::invalid_argument(std::string(track == &block_track ? "block" : "object") +
-                                      " track: non-finite value at row " + std::to_string(r) + ", column " +
-                                      std::to_string(c));
+  check_track(block_track, "block track");
+  check_track(object_track, "object track");
   long both = 0, object = 0;
   for (std::size_t t = 0; t < object_moving.size(); ++t) {
     if (object_moving[t]) {

@@ -8,17 +8,13 @@
 #include <string>
 
 namespace grounded::movement {
-namespace {
-
-void check_track(const Eigen::MatrixXd& track) {
+void check_track(const Eigen::MatrixXd& track, const std::string& what) {
   for (Eigen::Index r = 0; r < track.rows(); ++r)
     for (Eigen::Index c = 0; c < track.cols(); ++c)
       if (!std::isfinite(track(r, c)))
-        throw std::invalid_argument("track: non-finite value at row " + std::to_string(r) + ", column " +
+        throw std::invalid_argument(what + ": non-finite value at row " + std::to_string(r) + ", column " +
                                     std::to_string(c));
 }
-
-}  // namespace
 
 Signal raw_movement(const Eigen::MatrixXd& track, double delta) {
   if (!(delta >= 0)) throw std::invalid_argument("detect: delta must be >= 0, got " + std::to_string(delta));

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace grounded::movement {
@@ -37,6 +38,9 @@ Signal detect_movement(const Eigen::MatrixXd& track, const DetectOptions& option
 
 // The raw thresholded signal, before the box filter.
 Signal raw_movement(const Eigen::MatrixXd& track, double delta);
+
+// Throws std::invalid_argument "<what>: non-finite value at row r, column c".
+void check_track(const Eigen::MatrixXd& track, const std::string& what = "track");
 
 // Majority box filter as described above.
 Signal box_filter(const Signal& signal, int width);
