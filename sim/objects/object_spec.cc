@@ -1,0 +1,179 @@
+#include "sim/objects/object_spec.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/world/materials.h"
+
+namespace grounded::sim {
+namespace {
+
+YAML::Node load_yaml(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument("object file '" + path + "': " + e.what());
+  }
+}
+
+double number(const YAML::Node& n, const std::string& where, const char* key) {
+  if (!n[key]) throw std::invalid_argument(where + ": missing field '" + key + "'");
+  double v = 0;
+  try {
+    v = n[key].as<double>();
+  } catch (const YAML::Exception&) {
+    throw std::invalid_argument(where + ": field '" + key + "' is not a number");
+  }
+  if (!std::isfinite(v) || v <= 0)
+    throw std::invalid_argument(where + ": field '" + key + "' must be positive, got " + std::to_string(v));
+  return v;
+}
+
+// A size: one number (diameter / cube side) or a list of `dims` numbers.
+Eigen::Vector3d sizes(const YAML::Node& n, const std::string& where, const char* key, int dims) {
+  if (!n[key]) throw std::invalid_argument(where + ": missing field '" + key + "'");
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  const YAML::Node& v = n[key];
+  try {
+    if (v.IsScalar()) {
+      out.setConstant(v.as<double>());
+    } else if (v.IsSequence() && static_cast<int>(v.size()) == dims) {
+      for (int i = 0; i < dims; ++i) out[i] = v[i].as<double>();
+      for (int i = dims; i < 3; ++i) out[i] = out[dims - 1];
+    } else {
+      throw std::invalid_argument(where + ": field '" + key + "' must be a number or a list of " +
+                                  std::to_string(dims));
+    }
+  } catch (const YAML::Exception&) {
+    throw std::invalid_argument(where + ": field '" + key + "' is not numeric");
+  }
+  for (int i = 0; i < dims; ++i)
+    if (!std::isfinite(out[i]) || out[i] <= 0)
+      throw std::invalid_argument(where + ": field '" + key + "' entry " + std::to_string(i) + " must be positive");
+  return out;
+}
+
+Eigen::Vector3f colour(const YAML::Node& n, const std::string& where) {
+  if (!n["colour"] || !n["colour"].IsSequence() || n["colour"].size() != 3)
+    throw std::invalid_argument(where + ": field 'colour' must be [r, g, b]");
+  Eigen::Vector3f c;
+  for (int i = 0; i < 3; ++i) {
+    c[i] = n["colour"][i].as<float>();
+    if (!(c[i] >= 0 && c[i] <= 1))
+      throw std::invalid_argument(where + ": field 'colour' entry " + std::to_string(i) + " must be in 0..1");
+  }
+  return c;
+}
+
+std::string text(const YAML::Node& n, const std::string& where, const char* key) {
+  if (!n[key]) throw std::invalid_argument(where + ": missing field '" + key + "'");
+  return n[key].as<std::string>();
+}
+
+Label parse_label(const std::string& s, const std::string& where) {
+  if (s == "container") return Label::Container;
+  if (s == "non-container") return Label::NonContainer;
+  throw std::invalid_argument(where + ": label must be 'container' or 'non-container', got '" + s + "'");
+}
+
+}  // namespace
+
+std::vector<LabelledObject> load_object_set(const std::string& path) {
+  const YAML::Node root = load_yaml(path);
+  const std::string file = "object file '" + path + "'";
+  const std::string set = text(root, file, "set");
+  if (!root["objects"] || !root["objects"].IsSequence())
+    throw std::invalid_argument(file + ": missing list 'objects'");
+  std::vector<std::string> poses{"upright"};
+  if (root["poses"]) poses = root["poses"].as<std::vector<std::string>>();
+  if (!root["labels"]) throw std::invalid_argument(file + ": missing map 'labels' (pose -> label)");
+
+  std::vector<LabelledObject> out;
+  for (const std::string& pose : poses) {
+    if (pose != "upright" && pose != "flipped")
+      throw std::invalid_argument(file + ": pose must be 'upright' or 'flipped', got '" + pose + "'");
+    if (!root["labels"][pose]) throw std::invalid_argument(file + ": no label for pose '" + pose + "'");
+    const Label label = parse_label(root["labels"][pose].as<std::string>(), file + ", labels");
+    int row = 0;
+    for (const YAML::Node& n : root["objects"]) {
+      const std::string where = file + ", object " + std::to_string(row++);
+      ObjectSpec s;
+      s.base_name = text(n, where, "name");
+      const std::string w = file + ", object '" + s.base_name + "'";
+      s.name = pose == "upright" ? s.base_name : s.base_name + "/" + pose;
+      s.set = set;
+      s.pose = pose == "upright" ? Pose::Upright : Pose::Flipped;
+      const std::string shape = text(n, w, "shape");
+      if (shape == "round") s.profile = Profile::Round;
+      else if (shape == "rectangular") s.profile = Profile::Rectangular;
+      else throw std::invalid_argument(w + ": field 'shape' must be 'round' or 'rectangular', got '" + shape + "'");
+      const int dims = s.profile == Profile::Round ? 1 : 2;
+      s.top = sizes(n, w, "top", dims).head<2>();
+      s.bottom = sizes(n, w, "bottom", dims).head<2>();
+      s.height = number(n, w, "height");
+      s.wall = number(n, w, "wall");
+      s.base = number(n, w, "base");
+      s.mass = number(n, w, "mass");
+      s.material = text(n, w, "material");
+      s.rgb = colour(n, w);
+      if (n["open_top"]) s.open_top = n["open_top"].as<bool>();
+      if (n["wall_segments"]) s.wall_segments = n["wall_segments"].as<int>();
+      if (s.wall_segments < 6) throw std::invalid_argument(w + ": field 'wall_segments' must be >= 6");
+      const double min_side = std::min(s.top.minCoeff(), s.bottom.minCoeff());
+      if (2 * s.wall >= min_side) throw std::invalid_argument(w + ": field 'wall' leaves no inside");
+      if (s.base >= s.height) throw std::invalid_argument(w + ": field 'base' must be less than 'height'");
+      out.push_back({s, label});
+    }
+  }
+  return out;
+}
+
+std::vector<LabelledObject> load_shipped_object_set(const std::string& set_name) {
+  return load_object_set(sim_data_path("objects/" + set_name + ".yaml"));
+}
+
+std::vector<BlockSpec> load_blocks(const std::string& path) {
+  const YAML::Node root = load_yaml(path);
+  const std::string file = "block file '" + path + "'";
+  if (!root["blocks"] || !root["blocks"].IsSequence())
+    throw std::invalid_argument(file + ": missing list 'blocks'");
+  std::vector<BlockSpec> out;
+  for (const YAML::Node& n : root["blocks"]) {
+    BlockSpec b;
+    b.name = text(n, file, "name");
+    const std::string w = file + ", block '" + b.name + "'";
+    const std::string shape = text(n, w, "shape");
+    if (shape == "box") {
+      b.shape = BlockShape::Box;
+      b.size = sizes(n, w, "size", 3);
+    } else if (shape == "sphere") {
+      b.shape = BlockShape::Sphere;
+      b.size = sizes(n, w, "size", 1);
+    } else {
+      throw std::invalid_argument(w + ": field 'shape' must be 'box' or 'sphere', got '" + shape + "'");
+    }
+    b.mass = number(n, w, "mass");
+    b.material = text(n, w, "material");
+    b.rgb = colour(n, w);
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::vector<BlockSpec> load_shipped_blocks() { return load_blocks(sim_data_path("objects/blocks.yaml")); }
+
+const LabelledObject& find_object(const std::vector<LabelledObject>& set, const std::string& name) {
+  for (const auto& o : set)
+    if (o.spec.name == name) return o;
+  throw std::invalid_argument("no object '" + name + "' in the object set");
+}
+
+const BlockSpec& find_block(const std::vector<BlockSpec>& blocks, const std::string& name) {
+  for (const auto& b : blocks)
+    if (b.name == name) return b;
+  throw std::invalid_argument("no block '" + name + "' in the block set");
+}
+
+}  // namespace grounded::sim
