@@ -39,26 +39,30 @@ void strip(const float* const* prow, Vec* hrow, Vec* bnd, int i0, Vec& carry, in
   for (int r = 1; r < R; ++r) d[r] = h[r - 1];
   carry = h[R - 1];
 
-  // Prologue and epilogue steps: some rows are outside the block.
+  // Prologue and epilogue steps: only rows r_lo..r_hi are inside the block.
   auto edge_step = [&](int t) {
+    const int r_lo = t - bc > 0 ? t - bc : 0;
+    const int r_hi = t - 1 < R - 1 ? t - 1 : R - 1;
     const Vec up0 = t <= bc ? hrow[t] : Vec{};
 #pragma GCC unroll 16
     for (int r = R - 1; r >= 0; --r) {
+      if (r < r_lo || r > r_hi) continue;
       const int j = t - r;
-      if (j < 1 || j > bc) continue;
       const Vec up = r > 0 ? h[r - 1] : up0;
       const Vec cell = vmin(vmin(d[r] + load(prow[r] + (j - 1) * kLanes), up + g), h[r] + g);
       d[r] = up;
       h[r] = cell;
       if (j == bc) bnd[i0 + r] = cell;
     }
-    const int jw = t - (R - 1);
-    if (jw >= 1 && jw <= bc) hrow[jw] = h[R - 1];
+    if (r_hi == R - 1) hrow[t - (R - 1)] = h[R - 1];  // row R−1 is inside: it wrote column t − R + 1
   };
 
-  int t = 1;
-  for (; t <= bc + R - 1 && !(t >= R && t <= bc); ++t) edge_step(t);
-  const bool full_steps = t <= bc;
+  if (bc < R) {  // too narrow for a full step: every step is an edge step
+    for (int t = 1; t <= bc + R - 1; ++t) edge_step(t);
+    return;
+  }
+  for (int t = 1; t < R; ++t) edge_step(t);
+  int t = R;
   for (; t <= bc; ++t) {
     // Every row is inside the block. e[r] = h[r] + g is row r's left+gap and
     // row r+1's up+gap: the same sum, computed once.
@@ -77,8 +81,8 @@ void strip(const float* const* prow, Vec* hrow, Vec* bnd, int i0, Vec& carry, in
     }
     hrow[t - R + 1] = h[R - 1];
   }
-  if (full_steps) bnd[i0] = h[0];  // row 0 reached column bc at the last full step
-  for (; t <= bc + R - 1; ++t) edge_step(t);
+  bnd[i0] = h[0];  // row 0 reached column bc at the last full step
+  for (int k = 1; k < R; ++k) edge_step(bc + k);
 }
 
 // Rows i0..la of one query over one block: strips of R rows, then the

@@ -22,7 +22,7 @@ using Kernel = void (*)(const GroupJob&);
 // Working-set budgets (bytes) for one core's L2: the profile block of one
 // target group and the boundary columns of a batch of queries. Measured on
 // the bench (bench/align); they change speed only, never results.
-constexpr std::size_t kProfileBlockBytes = 256 * 1024;
+constexpr std::size_t kProfileBlockBytes = 512 * 1024;
 constexpr std::size_t kBoundaryBytes = 192 * 1024;
 constexpr int kQueriesPerItem = 64;  // work item = one group × up to this many queries
 
