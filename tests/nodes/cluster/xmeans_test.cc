@@ -214,6 +214,16 @@ INSTANTIATE_TEST_SUITE_P(Variants, XMeansBoth,
                                                                          : "pyclustering";
                          });
 
+TEST(XMeans, EmptyClusterIsDropped) {
+  // The centre at 1000 attracts no point: k-means drops it instead of keeping
+  // an empty cluster (and a NaN centre).
+  const XMeansResult r = xmeans(column({0, 0.1, 0.2, 0.3}),
+                                {.k_min = 2, .k_max = 2, .initial_centers = column({0.1, 1000})});
+  EXPECT_EQ(r.k, 1);
+  EXPECT_EQ(r.labels, std::vector<int>(4, 0));
+  EXPECT_NEAR(r.centers(0, 0), 0.15, 1e-15);
+}
+
 TEST(XMeans, NanNamesRowAndColumn) {
   Eigen::MatrixXd p = simple1();
   p(3, 1) = std::numeric_limits<double>::quiet_NaN();
