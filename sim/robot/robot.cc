@@ -302,6 +302,7 @@ void Robot::build_arm(int index, const Eigen::Isometry3d& world_from_base) {
     const Eigen::Isometry3d world_from_frame = world_from_base * frames[i];
     const int id = world_.create_body("arm" + std::to_string(index) + "_link" + std::to_string(i),
                                       BodyKind::RobotLink, link_parts(i), m, aluminium, 0.1, world_from_frame);
+    build_poses_.emplace_back(id, world_from_frame);
     SimBody& sb = world_.mutable_body(id);
     sb.arm = index;
     sb.hand_part = (i == 7);
@@ -335,8 +336,9 @@ void Robot::build_hand(Arm& arm, int palm, const Eigen::Isometry3d& world_from_p
                  double mass, const Material& mat, const Eigen::Vector3f& rgb) {
     MassModel m;
     m.mass = mass;
-    const int id = world_.create_body(name, BodyKind::RobotLink, {box_part(half, at(0, 0, z), rgb)}, m, mat, 0.05,
-                                      world_from_palm * Eigen::Translation3d(origin));
+    const Eigen::Isometry3d pose = world_from_palm * Eigen::Translation3d(origin);
+    const int id = world_.create_body(name, BodyKind::RobotLink, {box_part(half, at(0, 0, z), rgb)}, m, mat, 0.05, pose);
+    build_poses_.emplace_back(id, pose);
     SimBody& sb = world_.mutable_body(id);
     sb.arm = arm_index;
     sb.hand_part = true;
@@ -389,6 +391,19 @@ Arm& Robot::arm(int i) {
   return *arms_[i];
 }
 const Arm& Robot::arm(int i) const { return const_cast<Robot*>(this)->arm(i); }
+
+void Robot::reset() {
+  for (auto& a : arms_) {
+    a->hand_.open();
+    a->hand_.clear_assist_log();
+    a->hand_.spread_target_ = 0;
+    a->target_ = a->reference_ = WamModel::ready_pose();
+    a->reference_velocity_.setZero();
+  }
+  for (const auto& [id, pose] : build_poses_) world_.set_pose(id, pose);
+  samples_.clear();
+  next_tick_ = world_.time();
+}
 
 bool Robot::grasp_assist_engaged() const {
   for (const auto& a : arms_)

@@ -122,6 +122,9 @@ class Robot {
   // Proprioception samples since the last call (500 Hz).
   std::vector<ProprioSample> drain_proprioception();
   bool grasp_assist_engaged() const;
+  // Puts every link back where it was built (the ready pose, hand open), at rest; releases the
+  // grasp assist and clears its per-trial flag. Used by the experimenter between trials.
+  void reset();
   // Torso, head and arm mounts: static visuals for the renderer.
   const std::vector<Primitive>& static_visuals() const { return static_visuals_; }
   // Where the head's cameras are (world frame; camera x right, y down, z forward).
@@ -141,6 +144,7 @@ class Robot {
   std::vector<std::unique_ptr<Arm>> arms_;
   std::vector<ProprioSample> samples_;
   std::vector<Primitive> static_visuals_;
+  std::vector<std::pair<int, Eigen::Isometry3d>> build_poses_;  // body id, frame pose as built
   double next_tick_ = 0;
 };
 
