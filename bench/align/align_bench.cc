@@ -20,6 +20,11 @@
 //    |100·cost − integer cost| ≤ 0.5·min(|a|, |b|) (at most one rounding of
 //    ≤ 0.5 per substitution on either optimal path) + 1e-5 relative.
 //
+// Timing: wall clock (GCUPS, GCUPS_per_thread) and this process's CPU time
+// (GCUPS_per_cpu_s). On a shared machine the wall rate measures the load as
+// much as the code; the CPU-time rate is the per-core speed, and the summary
+// ranks parasail's routines and states the ratio by it (and by wall clock).
+//
 // Flags (besides Google Benchmark's): --n=N sequences for the side-by-side
 // runs (default 300), --full_n=N sequences for our full-size runs (default
 // 2000; 0 skips them). At the end a summary prints GCUPS per core, the ratio
@@ -34,6 +39,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <map>
 #include <random>
 #include <string>
@@ -122,7 +128,8 @@ Data& data_for(int side) {
 struct Row {
   std::string name;
   int side, threads;
-  double gcups;
+  double gcups;      // per wall-clock second, all threads together
+  double cpu_gcups;  // per CPU second of this process: per-core speed, robust to a busy machine
   long wrong;
 };
 std::vector<Row>& rows() {
@@ -130,17 +137,27 @@ std::vector<Row>& rows() {
   return r;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+// Wall clock and this process's CPU time (all threads), started together.
+struct Clock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  double cpu = process_cpu();
+  static double process_cpu() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  double wall_seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count(); }
+  double cpu_seconds() const { return process_cpu() - cpu; }
+};
 
 void report(benchmark::State& state, const std::string& name, int side, int threads, double cells, double secs,
-            long wrong) {
+            double cpu_secs, long wrong) {
   state.SetIterationTime(secs);
   state.counters["GCUPS"] = cells / secs / 1e9;
   state.counters["GCUPS_per_thread"] = cells / secs / 1e9 / threads;
+  state.counters["GCUPS_per_cpu_s"] = cells / cpu_secs / 1e9;
   state.counters["wrong_scores"] = static_cast<double>(wrong);
-  rows().push_back({name, side, threads, cells / secs / 1e9, wrong});
+  rows().push_back({name, side, threads, cells / secs / 1e9, cells / cpu_secs / 1e9, wrong});
 }
 
 void bm_grounded(benchmark::State& state, int side, int threads, Isa isa, bool full) {
@@ -151,9 +168,9 @@ void bm_grounded(benchmark::State& state, int side, int threads, Isa isa, bool f
   options.isa = isa;
   const double cells = grounded::sequence::all_pairs_cells(seqs);
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const Clock clock;
     const Eigen::MatrixXf cost = grounded::sequence::all_pairs_cost(seqs, d.grid, options);
-    const double secs = seconds_since(t0);
+    const double secs = clock.wall_seconds(), cpu_secs = clock.cpu_seconds();
     long wrong = 0;
     if (!full) {
       for (int i = 0; i < cost.rows(); ++i) {
@@ -165,7 +182,7 @@ void bm_grounded(benchmark::State& state, int side, int threads, Isa isa, bool f
     }
     report(state, std::string("grounded_") + grounded::sequence::isa_name(grounded::sequence::resolve_isa(isa)) +
                       (full ? "_full" : ""),
-           side, threads, cells, secs, wrong);
+           side, threads, cells, secs, cpu_secs, wrong);
   }
   state.counters["n"] = static_cast<double>(seqs.size());
 }
@@ -236,12 +253,12 @@ void bm_parasail(benchmark::State& state, int side, int threads, const ParasailR
         if (profile) parasail_profile_free(profile);
       }
     };
-    const auto t0 = std::chrono::steady_clock::now();
+    const Clock clock;
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work);
     work();
     for (auto& t : pool) t.join();
-    const double secs = seconds_since(t0);
+    const double secs = clock.wall_seconds(), cpu_secs = clock.cpu_seconds();
     long wrong = 0;
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
@@ -249,7 +266,7 @@ void bm_parasail(benchmark::State& state, int side, int threads, const ParasailR
         wrong += saturated[k] || -score[k] != static_cast<int>(d.integer(i, j));
       }
     }
-    report(state, std::string("parasail_") + routine.name, side, threads, cells, secs, wrong);
+    report(state, std::string("parasail_") + routine.name, side, threads, cells, secs, cpu_secs, wrong);
   }
   parasail_matrix_free(matrix);
 }
@@ -307,16 +324,21 @@ void summary() {
                           grounded::sequence::isa_name(grounded::sequence::resolve_isa(Isa::kAuto))) {
           ours = &r;
         }
-        if (r.name.rfind("parasail_", 0) == 0 && r.wrong == 0 && (best == nullptr || r.gcups > best->gcups)) best = &r;
+        if (r.name.rfind("parasail_", 0) == 0 && r.wrong == 0 && (best == nullptr || r.cpu_gcups > best->cpu_gcups)) {
+          best = &r;
+        }
       }
       if (ours == nullptr) continue;
-      std::printf("%dx%d, %d thread(s): ours %.2f GCUPS (%.2f per thread, %ld out of bound)", side, side, threads,
-                  ours->gcups, ours->gcups / threads, ours->wrong);
+      std::printf("%dx%d, %d thread(s): ours %.2f GCUPS wall (%.2f per thread), %.2f per CPU second, %ld out of bound\n",
+                  side, side, threads, ours->gcups, ours->gcups / threads, ours->cpu_gcups, ours->wrong);
       if (best != nullptr) {
-        std::printf("; parasail fastest correct %s %.2f GCUPS; ratio %.2fx", best->name.c_str(), best->gcups,
-                    ours->gcups / best->gcups);
+        std::printf("  parasail fastest correct: %s %.2f GCUPS wall, %.2f per CPU second; ours/parasail %.2fx wall, "
+                    "%.2fx per CPU second\n",
+                    best->name.c_str(), best->gcups, best->cpu_gcups, ours->gcups / best->gcups,
+                    ours->cpu_gcups / best->cpu_gcups);
       }
-      std::printf("; n=2000 (%.3g cells) extrapolated %.1f s\n", full_cells, full_cells / ours->gcups / 1e9);
+      std::printf("  n=2000 (%.3g cells): %.1f s at this wall rate, %.1f CPU s at this per-core rate\n", full_cells,
+                  full_cells / ours->gcups / 1e9, full_cells / ours->cpu_gcups / 1e9);
     }
     for (const Row& r : rows()) {
       if (r.side == side && r.name.rfind("parasail_", 0) == 0 && r.wrong > 0) {
