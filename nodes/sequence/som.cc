@@ -134,6 +134,8 @@ SomModel train_som(std::span<const Eigen::MatrixXd> sequences, const SomOptions&
     for (Eigen::Index c = 0; c < m.cols(); ++c) all.push_back(m.col(c).data());
   }
   if (all.empty() || dim < 1) throw std::invalid_argument("som: no input columns to train on");
+  if (all.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("som: more than 2^32 - 1 input columns");
 
   std::mt19937_64 rng(options.seed);
   const std::size_t n = all.size();
