@@ -22,6 +22,7 @@ if(GROUNDED_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(GroundedDependencies)

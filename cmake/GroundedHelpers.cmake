@@ -34,6 +34,9 @@ function(grounded_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  # Node libraries register from static initialisers: keep them linked even
+  # when the test calls none of their functions.
+  target_link_options(${name} PRIVATE -Wl,--no-as-needed)
   target_compile_definitions(${name} PRIVATE
     GROUNDED_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GROUNDED_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(NOT ARG_LABELS)

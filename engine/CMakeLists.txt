@@ -8,3 +8,13 @@ target_include_directories(grounded_engine PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/grounded>)
 target_link_libraries(grounded_engine PUBLIC nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE yaml-cpp ZLIB::ZLIB ${CMAKE_DL_LIBS})
+
+# Provenance: the version and the git revision the binary was built from.
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE GROUNDED_GIT_DESCRIBE
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GROUNDED_GIT_DESCRIBE)
+  set(GROUNDED_GIT_DESCRIBE unknown)
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/version.cc PROPERTIES COMPILE_DEFINITIONS
+  "GROUNDED_VERSION=\"${PROJECT_VERSION}\";GROUNDED_GIT=\"${GROUNDED_GIT_DESCRIBE}\"")

@@ -1,0 +1,237 @@
+#include "cli/commands.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "engine/graph_runner.h"
+#include "engine/record_log_scan.h"
+#include "engine/registry.h"
+#include "engine/suggest.h"
+#include "engine/version.h"
+
+namespace grounded::cli {
+
+std::string version_text() {
+  const auto v = version_info();
+  return "grounded " + v["grounded"].get<std::string>() + " (" + v["git"].get<std::string>() + ")";
+}
+
+namespace {
+
+// "k=v" -> (k, v); the error names the argument.
+bool parse_sets(const std::vector<std::string>& sets, LoadOptions& load) {
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "command line: error: --set " << s << ": expected name=value\n";
+      return false;
+    }
+    load.overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return true;
+}
+
+void print(const Diagnostics& d) { std::cerr << d.to_string(); }
+
+}  // namespace
+
+void Commands::add_to(CLI::App& app) {
+  auto add_graph_options = [&](CLI::App* sub) {
+    sub->add_option("--set", sets, "override a graph param: name=value (repeatable)");
+    sub->add_option("--plugin", plugins, "load node types from a shared library (repeatable)");
+    sub->add_option("--seed", seed, "graph seed (also sets the param 'seed' if the graph has one)");
+  };
+
+  auto* run_cmd = app.add_subcommand("run", "run a graph file");
+  run_cmd->add_option("graph", graph, "graph file (YAML)")->required();
+  add_graph_options(run_cmd);
+  run_cmd->add_option("--out", out, "output folder (default runs/<graph>-<time>/)");
+  run_cmd->add_option("--threads", threads, "worker threads (results are identical for any count)")
+      ->check(CLI::Range(1, 256));
+  run_cmd->add_option("--record", record, "record streams to this log file");
+  run_cmd->add_option("--record-streams", record_streams, "streams to record (default: all that can be)")
+      ->delimiter(',');
+  run_cmd->add_flag("--quiet", quiet, "no progress on stderr");
+  run_cmd->callback([this] { run(false); });
+
+  auto* replay_cmd = app.add_subcommand("replay", "run a graph with its sources replaced by a recorded log");
+  replay_cmd->add_option("log", log, "log written by run --record")->required();
+  replay_cmd->add_option("--graph", graph, "graph file (YAML)")->required();
+  add_graph_options(replay_cmd);
+  replay_cmd->add_option("--out", out, "output folder (default runs/<graph>-<time>/)");
+  replay_cmd->add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 256));
+  replay_cmd->add_flag("--quiet", quiet, "no progress on stderr");
+  replay_cmd->callback([this] { run(true); });
+
+  auto* validate_cmd = app.add_subcommand("validate", "check a graph file and report every error");
+  validate_cmd->add_option("graph", graph, "graph file (YAML)")->required();
+  add_graph_options(validate_cmd);
+  validate_cmd->callback([this] { validate(); });
+
+  auto* nodes_cmd = app.add_subcommand("nodes", "list node types, or describe one");
+  nodes_cmd->add_option("--describe", describe, "node type to describe");
+  nodes_cmd->add_flag("--json", json, "machine-readable description");
+  nodes_cmd->add_option("--plugin", plugins, "load node types from a shared library (repeatable)");
+  nodes_cmd->callback([this] { nodes(); });
+
+  auto* dot_cmd = app.add_subcommand("dot", "print the expanded graph as Graphviz DOT");
+  dot_cmd->add_option("graph", graph, "graph file (YAML)")->required();
+  add_graph_options(dot_cmd);
+  dot_cmd->callback([this] { dot(); });
+
+  auto* log_cmd = app.add_subcommand("log", "inspect a recorded log");
+  auto* info_cmd = log_cmd->add_subcommand("info", "summarise a log: streams, records, cut or corrupt frames");
+  info_cmd->add_option("log", log, "log file")->required();
+  info_cmd->add_flag("--json", json, "machine-readable summary");
+  info_cmd->callback([this] { log_info(); });
+  log_cmd->require_subcommand(1);
+}
+
+bool Commands::load_plugins() {
+  for (const auto& p : plugins) {
+    const Status s = load_plugin(p);
+    if (!s) {
+      std::cerr << s.error().to_string() << "\n";
+      exit_code = 2;
+      return false;
+    }
+  }
+  return true;
+}
+
+void Commands::run(bool replay) {
+  if (!load_plugins()) return;
+  RunRequest req;
+  req.graph_path = graph;
+  if (!parse_sets(sets, req.load)) {
+    exit_code = 2;
+    return;
+  }
+  if (seed >= 0) req.load.seed = uint64_t(seed);
+  req.threads = threads;
+  req.output_dir = out;
+  if (!record.empty()) req.record_path = record;
+  req.record_streams = record_streams;
+  if (replay) req.replay_path = log;
+  req.progress = !quiet && isatty(STDERR_FILENO) && !std::getenv("CI");
+  req.command_line = command_line;
+  const RunOutcome outcome = run_graph_file(req);
+  if (!outcome.diagnostics.ok()) {
+    print(outcome.diagnostics);
+    exit_code = 2;
+    return;
+  }
+  if (!outcome.status) {
+    std::cerr << outcome.status.error().to_string() << "\n";
+    std::cerr << "partial results: " << (outcome.output_dir / "results.json").string() << "\n";
+    exit_code = 1;
+    return;
+  }
+  std::cout << (outcome.output_dir / "results.json").string() << "\n";
+}
+
+void Commands::validate() {
+  if (!load_plugins()) return;
+  LoadOptions load;
+  if (!parse_sets(sets, load)) {
+    exit_code = 2;
+    return;
+  }
+  if (seed >= 0) load.seed = uint64_t(seed);
+  Diagnostics d;
+  const ValidatedGraph g = load_and_validate(graph, load, d);
+  if (!d.ok()) {
+    print(d);
+    std::cerr << d.errors().size() << (d.errors().size() == 1 ? " error\n" : " errors\n");
+    exit_code = 2;
+    return;
+  }
+  std::cout << graph << ": ok (" << g.nodes.size() << " nodes, " << g.streams.size() << " streams)\n";
+}
+
+void Commands::nodes() {
+  if (!load_plugins()) return;
+  const auto& reg = NodeRegistry::instance();
+  if (describe.empty()) {
+    for (const auto& name : reg.names()) {
+      if (json) continue;
+      std::printf("%-28s %s\n", name.c_str(), reg.find(name)->contract.summary().c_str());
+    }
+    if (json) {
+      nlohmann::json all = nlohmann::json::array();
+      for (const auto& name : reg.names()) all.push_back(reg.find(name)->contract.to_json());
+      std::cout << all.dump(2) << "\n";
+    }
+    return;
+  }
+  const NodeType* t = reg.find(describe);
+  if (!t) {
+    std::cerr << "error: unknown node type '" << describe << "'" << did_you_mean(describe, reg.names()) << "\n";
+    exit_code = 2;
+    return;
+  }
+  if (json) {
+    std::cout << t->contract.to_json().dump(2) << "\n";
+    return;
+  }
+  const Contract& c = t->contract;
+  std::cout << c.type() << ": " << c.summary() << "\n";
+  auto ports = [](const char* title, const std::vector<PortSpec>& list) {
+    std::cout << title << ":\n";
+    if (list.empty()) std::cout << "  (none)\n";
+    for (const auto& p : list)
+      std::printf("  %-18s %-18s %s%s\n", p.name.c_str(), p.type.c_str(), p.optional ? "(optional) " : "",
+                  p.doc.c_str());
+  };
+  ports("inputs", c.inputs());
+  ports("outputs", c.outputs());
+  std::cout << "params:\n";
+  if (c.params().empty()) std::cout << "  (none)\n";
+  for (const auto& p : c.params()) {
+    std::string range;
+    if (p.min || p.max)
+      range = " in [" + (p.min ? nlohmann::json(*p.min).dump() : "-inf") + ", " +
+              (p.max ? nlohmann::json(*p.max).dump() : "inf") + "]";
+    if (!p.choices.empty()) {
+      range = " one of";
+      for (const auto& ch : p.choices) range += " " + ch;
+    }
+    std::printf("  %-18s %-12s %-14s %s%s\n", p.name.c_str(), param_kind_name(p.kind),
+                p.required() ? "(required)" : ("= " + p.default_value->dump()).c_str(), p.doc.c_str(), range.c_str());
+  }
+}
+
+void Commands::dot() {
+  if (!load_plugins()) return;
+  LoadOptions load;
+  if (!parse_sets(sets, load)) {
+    exit_code = 2;
+    return;
+  }
+  Diagnostics d;
+  const ValidatedGraph g = load_and_validate(graph, load, d);
+  if (!d.ok()) {
+    print(d);
+    exit_code = 2;
+    return;
+  }
+  std::cout << graph_to_dot(g);
+}
+
+void Commands::log_info() {
+  auto summary = scan_log(log);
+  if (!summary) {
+    std::cerr << summary.error().to_string() << "\n";
+    exit_code = 2;
+    return;
+  }
+  if (json)
+    std::cout << log_summary_to_json(*summary).dump(2) << "\n";
+  else
+    std::cout << format_log_summary(*summary);
+  if (!summary->intact()) exit_code = 1;
+}
+
+}  // namespace grounded::cli

@@ -1,0 +1,42 @@
+// Subcommands of the `grounded` executable; each is a thin shell over the
+// engine (engine/graph_runner.h) and the registries.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace grounded::cli {
+
+std::string version_text();
+
+struct Commands {
+  std::vector<std::string> command_line;
+  int exit_code = 0;
+
+  void add_to(CLI::App& app);
+
+ private:
+  // Shared options.
+  std::string graph;
+  std::vector<std::string> sets;
+  std::vector<std::string> plugins;
+  std::string out;
+  std::string record;
+  std::vector<std::string> record_streams;
+  std::string log;
+  int threads = 1;
+  int64_t seed = -1;
+  std::string describe;
+  bool json = false;
+  bool quiet = false;
+
+  void run(bool replay);
+  void validate();
+  void nodes();
+  void dot();
+  void log_info();
+  bool load_plugins();
+};
+
+}  // namespace grounded::cli

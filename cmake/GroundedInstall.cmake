@@ -1,0 +1,19 @@
+# Installs the engine, the built-in nodes, the CLI and the headers with a CMake
+# package config, so an out-of-tree node library can find_package(grounded).
+include(CMakePackageConfigHelpers)
+
+install(TARGETS grounded_engine EXPORT groundedTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/grounded)
+install(TARGETS grounded RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS grounded_nodes LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/grounded/engine
+  FILES_MATCHING PATTERN "*.h" PATTERN "runtime.h" EXCLUDE PATTERN "replay_source.h" EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/nodes/data/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/grounded/nodes/data
+  FILES_MATCHING PATTERN "*.h")
+install(EXPORT groundedTargets NAMESPACE grounded:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grounded)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/groundedConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/groundedConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grounded)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/groundedConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/groundedConfig.cmake ${PROJECT_BINARY_DIR}/groundedConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/grounded)

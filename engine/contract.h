@@ -1,0 +1,83 @@
+// A node type's contract: its typed ports and typed parameters. One contract
+// feeds graph validation, `grounded nodes --describe` and the docs, so what a
+// node declares here is all a user needs to wire it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace grounded {
+
+struct PortSpec {
+  std::string name;
+  std::string type;  // a registered payload type name
+  std::string doc;
+  bool optional = false;  // an input that may be left unwired
+};
+
+enum class ParamKind { Int, Float, Bool, String, Enum, IntList, FloatList, StringList, Any };
+const char* param_kind_name(ParamKind kind);
+
+struct ParamSpec {
+  std::string name;
+  ParamKind kind = ParamKind::Float;
+  std::optional<nlohmann::json> default_value;  // none = required
+  std::optional<double> min, max;               // inclusive, numbers and list elements
+  std::vector<std::string> choices;             // Enum only
+  std::string doc;
+
+  bool required() const { return !default_value.has_value(); }
+};
+
+class Contract {
+ public:
+  Contract(std::string type, std::string summary) : type_(std::move(type)), summary_(std::move(summary)) {}
+
+  Contract& input(std::string name, std::string type, std::string doc);
+  Contract& optional_input(std::string name, std::string type, std::string doc);
+  Contract& output(std::string name, std::string type, std::string doc);
+
+  // Parameters. `std::nullopt` as default makes the parameter required.
+  Contract& param_int(std::string name, std::optional<int64_t> def, std::string doc,
+                      std::optional<double> min = {}, std::optional<double> max = {});
+  Contract& param_float(std::string name, std::optional<double> def, std::string doc,
+                        std::optional<double> min = {}, std::optional<double> max = {});
+  Contract& param_bool(std::string name, std::optional<bool> def, std::string doc);
+  Contract& param_string(std::string name, std::optional<std::string> def, std::string doc);
+  Contract& param_enum(std::string name, std::vector<std::string> choices, std::optional<std::string> def,
+                       std::string doc);
+  Contract& param_list(std::string name, ParamKind list_kind, std::optional<nlohmann::json> def, std::string doc,
+                       std::optional<double> min = {}, std::optional<double> max = {});
+  Contract& param_any(std::string name, std::optional<nlohmann::json> def, std::string doc);
+
+  const std::string& type() const { return type_; }
+  const std::string& summary() const { return summary_; }
+  const std::vector<PortSpec>& inputs() const { return inputs_; }
+  const std::vector<PortSpec>& outputs() const { return outputs_; }
+  const std::vector<ParamSpec>& params() const { return params_; }
+
+  const PortSpec* find_input(std::string_view name) const;
+  const PortSpec* find_output(std::string_view name) const;
+  const ParamSpec* find_param(std::string_view name) const;
+
+  bool is_source() const { return inputs_.empty(); }
+  // eval.* nodes are the only ones allowed to read ground truth.
+  bool is_evaluation() const { return type_.rfind("eval.", 0) == 0; }
+
+  // The stable machine-readable form of `grounded nodes --describe --json`.
+  nlohmann::json to_json() const;
+
+ private:
+  Contract& add_param(ParamSpec spec);
+
+  std::string type_;
+  std::string summary_;
+  std::vector<PortSpec> inputs_;
+  std::vector<PortSpec> outputs_;
+  std::vector<ParamSpec> params_;
+};
+
+}  // namespace grounded

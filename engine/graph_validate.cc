@@ -1,0 +1,383 @@
+#include "engine/graph_validate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <queue>
+#include <set>
+
+#include "engine/suggest.h"
+
+namespace grounded {
+namespace {
+
+using nlohmann::json;
+
+std::string who(const NodeSpec& n) { return "node '" + n.id + "'"; }
+
+std::string describe(const json& v) {
+  if (v.is_string()) return "string \"" + v.get<std::string>() + "\"";
+  if (v.is_number_integer()) return "integer " + v.dump();
+  if (v.is_number()) return "number " + v.dump();
+  return std::string(v.type_name()) + " " + v.dump();
+}
+
+// 3 rather than 3.0, 1e+09 rather than 1000000000.0.
+std::string number_text(double x) {
+  if (std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 1e15) return std::to_string(int64_t(x));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+std::string check_scalar(ParamKind kind, const ParamSpec& spec, const json& v) {
+  auto range = [&](double x) -> std::string {
+    if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max)) {
+      std::string r = "out of range: " + number_text(x) + " is not in [";
+      r += (spec.min ? number_text(*spec.min) : "-inf") + ", " + (spec.max ? number_text(*spec.max) : "inf") + "]";
+      return r;
+    }
+    return {};
+  };
+  switch (kind) {
+    case ParamKind::Int:
+      if (!v.is_number_integer()) return "wrong type: expected an integer, got " + describe(v);
+      return range(double(v.get<int64_t>()));
+    case ParamKind::Float:
+      if (!v.is_number()) return "wrong type: expected a number, got " + describe(v);
+      if (!std::isfinite(v.get<double>())) return "must be finite, got " + v.dump();
+      return range(v.get<double>());
+    case ParamKind::Bool:
+      if (!v.is_boolean()) return "wrong type: expected true or false, got " + describe(v);
+      return {};
+    case ParamKind::String:
+      if (!v.is_string()) return "wrong type: expected a string, got " + describe(v);
+      return {};
+    case ParamKind::Enum: {
+      if (!v.is_string()) return "wrong type: expected one of the names below, got " + describe(v);
+      const auto s = v.get<std::string>();
+      if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
+        std::string list;
+        for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+        return "'" + s + "' is not one of: " + list + did_you_mean(s, spec.choices);
+      }
+      return {};
+    }
+    default: return {};
+  }
+}
+
+}  // namespace
+
+std::string check_param_value(const ParamSpec& spec, const json& v) {
+  switch (spec.kind) {
+    case ParamKind::IntList:
+    case ParamKind::FloatList:
+    case ParamKind::StringList: {
+      if (!v.is_array()) return "wrong type: expected a list, got " + describe(v);
+      const ParamKind elem = spec.kind == ParamKind::IntList     ? ParamKind::Int
+                             : spec.kind == ParamKind::FloatList ? ParamKind::Float
+                                                                 : ParamKind::String;
+      for (size_t i = 0; i < v.size(); ++i) {
+        const std::string r = check_scalar(elem, spec, v[i]);
+        if (!r.empty()) return "element " + std::to_string(i) + ": " + r;
+      }
+      return {};
+    }
+    case ParamKind::Any: return {};
+    default: return check_scalar(spec.kind, spec, v);
+  }
+}
+
+int ValidatedGraph::find_node(const std::string& id) const {
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].spec.id == id) return int(i);
+  return -1;
+}
+
+int ValidatedGraph::find_stream(const std::string& name) const {
+  for (size_t i = 0; i < streams.size(); ++i)
+    if (streams[i].name == name) return int(i);
+  return -1;
+}
+
+namespace {
+
+class Validator {
+ public:
+  Validator(GraphSpec spec, Diagnostics& d) : diag_(d) {
+    graph_.spec = std::move(spec);
+    for (const auto& n : graph_.spec.nodes) {
+      NodeInstance inst;
+      inst.spec = n;
+      graph_.nodes.push_back(std::move(inst));
+    }
+  }
+
+  ValidatedGraph run() {
+    resolve_node_types();
+    check_unique_ids();
+    check_params();
+    resolve_streams();
+    check_inputs_fed();
+    check_types();
+    check_ground_truth();
+    sort_topologically();
+    return std::move(graph_);
+  }
+
+ private:
+  void resolve_node_types() {
+    const auto names = NodeRegistry::instance().names();
+    for (auto& n : graph_.nodes) {
+      if (n.spec.type.empty()) continue;  // reported by the loader
+      n.type = NodeRegistry::instance().find(n.spec.type);
+      if (!n.type)
+        diag_.add(who(n.spec) + ": unknown node type '" + n.spec.type + "'" + did_you_mean(n.spec.type, names),
+                  n.spec.type_where);
+    }
+  }
+
+  void check_unique_ids() {
+    std::map<std::string, const NodeSpec*> seen;
+    for (const auto& n : graph_.nodes) {
+      if (n.spec.id.empty()) continue;
+      auto [it, fresh] = seen.emplace(n.spec.id, &n.spec);
+      if (!fresh)
+        diag_.add("duplicate node id '" + n.spec.id + "' (first defined at " + it->second->id_where.to_string() + ")",
+                  n.spec.id_where);
+    }
+  }
+
+  void check_params() {
+    for (auto& n : graph_.nodes) {
+      if (!n.type) continue;
+      const Contract& c = n.type->contract;
+      std::vector<std::string> declared;
+      for (const auto& p : c.params()) declared.push_back(p.name);
+      for (const auto& e : n.spec.params) {
+        if (e.broken) continue;
+        const ParamSpec* p = c.find_param(e.name);
+        if (!p) {
+          diag_.add(who(n.spec) + ": unknown param '" + e.name + "' for " + c.type() + did_you_mean(e.name, declared),
+                    e.where);
+          continue;
+        }
+        const std::string reason = check_param_value(*p, e.value);
+        if (!reason.empty()) {
+          diag_.add(who(n.spec) + ": param '" + e.name + "': " + reason, e.where);
+          continue;
+        }
+        // An integer written where a float is declared is a float.
+        n.params[e.name] = (p->kind == ParamKind::Float) ? json(e.value.get<double>()) : e.value;
+      }
+      for (const auto& p : c.params()) {
+        if (n.params.contains(p.name)) continue;
+        const bool given = std::any_of(n.spec.params.begin(), n.spec.params.end(),
+                                       [&](const ParamEntry& e) { return e.name == p.name; });
+        if (given) continue;  // given but invalid: already reported
+        if (p.required())
+          diag_.add(who(n.spec) + ": missing required param '" + p.name + "' (" + param_kind_name(p.kind) + ": " +
+                        p.doc + ")",
+                    n.spec.where);
+        else
+          n.params[p.name] = *p.default_value;
+      }
+    }
+  }
+
+  void resolve_streams() {
+    std::map<std::string, int> index;
+    auto stream = [&](const std::string& name) {
+      auto [it, fresh] = index.emplace(name, int(graph_.streams.size()));
+      if (fresh) graph_.streams.push_back({name, nullptr, {}, {}});
+      return it->second;
+    };
+    for (size_t ni = 0; ni < graph_.nodes.size(); ++ni) {
+      auto& n = graph_.nodes[ni];
+      if (!n.type) continue;
+      const Contract& c = n.type->contract;
+      n.output_streams.assign(c.outputs().size(), -1);
+      n.input_streams.assign(c.inputs().size(), -1);
+      std::vector<std::string> outs, ins;
+      for (const auto& p : c.outputs()) outs.push_back(p.name);
+      for (const auto& p : c.inputs()) ins.push_back(p.name);
+      for (const auto& w : n.spec.outputs) {
+        const auto it = std::find(outs.begin(), outs.end(), w.port);
+        if (it == outs.end()) {
+          diag_.add(who(n.spec) + ": unknown output port '" + w.port + "' of " + c.type() + did_you_mean(w.port, outs),
+                    w.where);
+          continue;
+        }
+        const int port = int(it - outs.begin());
+        const int s = stream(w.stream);
+        StreamInfo& info = graph_.streams[s];
+        if (info.producer.node >= 0) {
+          const auto& other = graph_.nodes[info.producer.node];
+          diag_.add("stream '" + w.stream + "' has two producers: " + who(n.spec) + " output '" + w.port +
+                        "' and node '" + other.spec.id + "' output '" +
+                        other.type->contract.outputs()[info.producer.port].name + "'",
+                    w.where);
+          continue;
+        }
+        info.producer = {int(ni), port};
+        n.output_streams[port] = s;
+      }
+      for (const auto& w : n.spec.inputs) {
+        const auto it = std::find(ins.begin(), ins.end(), w.port);
+        if (it == ins.end()) {
+          diag_.add(who(n.spec) + ": unknown input port '" + w.port + "' of " + c.type() + did_you_mean(w.port, ins),
+                    w.where);
+          continue;
+        }
+        const int port = int(it - ins.begin());
+        const int s = stream(w.stream);
+        graph_.streams[s].consumers.push_back({int(ni), port});
+        n.input_streams[port] = s;
+      }
+    }
+  }
+
+  void check_inputs_fed() {
+    std::vector<std::string> produced;
+    for (const auto& s : graph_.streams)
+      if (s.producer.node >= 0) produced.push_back(s.name);
+    for (const auto& n : graph_.nodes) {
+      if (!n.type) continue;
+      const auto& ins = n.type->contract.inputs();
+      for (size_t p = 0; p < ins.size(); ++p) {
+        const int s = n.input_streams[p];
+        if (s < 0) {
+          if (!ins[p].optional)
+            diag_.add(who(n.spec) + ": input '" + ins[p].name + "' (" + ins[p].type + ") is fed by no stream",
+                      n.spec.where);
+          continue;
+        }
+        if (graph_.streams[s].producer.node < 0) {
+          const Wire& w = wire_of(n.spec.inputs, ins[p].name);
+          diag_.add(who(n.spec) + ": input '" + ins[p].name + "' reads stream '" + graph_.streams[s].name +
+                        "', which no node produces" + did_you_mean(graph_.streams[s].name, produced),
+                    w.where);
+        }
+      }
+    }
+  }
+
+  static const Wire& wire_of(const std::vector<Wire>& wires, const std::string& port) {
+    for (const auto& w : wires)
+      if (w.port == port) return w;
+    static const Wire kNone;
+    return kNone;
+  }
+
+  void check_types() {
+    for (auto& s : graph_.streams) {
+      if (s.producer.node < 0) continue;
+      const auto& prod = graph_.nodes[s.producer.node];
+      const PortSpec& out = prod.type->contract.outputs()[s.producer.port];
+      s.type = PayloadTypeRegistry::instance().find(out.type);
+      if (!s.type)
+        diag_.add("node type " + prod.type->contract.type() + " declares output '" + out.name +
+                      "' of unregistered payload type '" + out.type + "'",
+                  wire_of(prod.spec.outputs, out.name).where);
+      for (const auto& c : s.consumers) {
+        const auto& cons = graph_.nodes[c.node];
+        const PortSpec& in = cons.type->contract.inputs()[c.port];
+        if (in.type != out.type && in.type != "Any")
+          diag_.add(who(cons.spec) + ": input '" + in.name + "' expects " + in.type + " but stream '" + s.name +
+                        "' carries " + out.type + " (from node '" + prod.spec.id + "' output '" + out.name + "')",
+                    wire_of(cons.spec.inputs, in.name).where);
+      }
+    }
+  }
+
+  void check_ground_truth() {
+    for (const auto& s : graph_.streams) {
+      if (!s.type || !s.type->ground_truth) continue;
+      for (const auto& c : s.consumers) {
+        const auto& cons = graph_.nodes[c.node];
+        if (cons.type->contract.is_evaluation()) continue;
+        diag_.add(who(cons.spec) + " (" + cons.type->contract.type() + ") reads ground-truth stream '" + s.name +
+                      "' (" + s.type->name + "); only evaluation nodes (eval.*) may see ground truth",
+                  wire_of(cons.spec.inputs, cons.type->contract.inputs()[c.port].name).where);
+      }
+    }
+  }
+
+  // Kahn's algorithm; among ready nodes the earliest in the file goes first.
+  void sort_topologically() {
+    const size_t n = graph_.nodes.size();
+    std::vector<std::set<int>> downstream(n);
+    std::vector<int> indegree(n, 0);
+    for (const auto& s : graph_.streams) {
+      if (s.producer.node < 0) continue;
+      for (const auto& c : s.consumers)
+        if (downstream[s.producer.node].insert(c.node).second) ++indegree[c.node];
+    }
+    std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
+    for (size_t i = 0; i < n; ++i)
+      if (indegree[i] == 0) ready.push(int(i));
+    std::vector<int> order;
+    while (!ready.empty()) {
+      const int i = ready.top();
+      ready.pop();
+      order.push_back(i);
+      for (int d : downstream[i])
+        if (--indegree[d] == 0) ready.push(d);
+    }
+    if (order.size() != n) {
+      report_cycle(downstream, indegree);
+      return;
+    }
+    std::vector<int> new_index(n);
+    for (size_t k = 0; k < n; ++k) new_index[order[k]] = int(k);
+    std::vector<NodeInstance> sorted;
+    for (int i : order) sorted.push_back(std::move(graph_.nodes[i]));
+    graph_.nodes = std::move(sorted);
+    for (auto& s : graph_.streams) {
+      if (s.producer.node >= 0) s.producer.node = new_index[s.producer.node];
+      for (auto& c : s.consumers) c.node = new_index[c.node];
+    }
+  }
+
+  void report_cycle(const std::vector<std::set<int>>& downstream, const std::vector<int>& indegree) {
+    // Walk from a node left over by Kahn's algorithm until a node repeats.
+    int start = -1;
+    for (size_t i = 0; i < indegree.size(); ++i)
+      if (indegree[i] > 0) {
+        start = int(i);
+        break;
+      }
+    std::vector<int> path;
+    std::vector<int> pos(indegree.size(), -1);
+    int cur = start;
+    while (pos[cur] < 0) {
+      pos[cur] = int(path.size());
+      path.push_back(cur);
+      int next = -1;
+      for (int d : downstream[cur])
+        if (indegree[d] > 0) {
+          next = d;
+          break;
+        }
+      if (next < 0) break;
+      cur = next;
+    }
+    std::string text;
+    for (size_t k = size_t(std::max(pos[cur], 0)); k < path.size(); ++k) text += "'" + graph_.nodes[path[k]].spec.id + "' -> ";
+    text += "'" + graph_.nodes[cur].spec.id + "'";
+    diag_.add("the graph has a cycle: " + text, graph_.nodes[cur].spec.where);
+  }
+
+  Diagnostics& diag_;
+  ValidatedGraph graph_;
+};
+
+}  // namespace
+
+ValidatedGraph validate_graph(GraphSpec spec, Diagnostics& diagnostics) {
+  return Validator(std::move(spec), diagnostics).run();
+}
+
+}  // namespace grounded

@@ -1,0 +1,134 @@
+// The node interface. A node type is a class with a static `contract()` and
+// open / process / close, registered with GROUNDED_REGISTER_NODE:
+//
+//   class Scale : public grounded::Node {
+//    public:
+//     static grounded::Contract contract() {
+//       return grounded::Contract("example.Scale", "Multiplies a matrix by a factor")
+//           .input("in", "Matrix", "values").output("out", "Matrix", "scaled values")
+//           .param_float("factor", 1.0, "multiplier");
+//     }
+//     grounded::Status process(grounded::Context& ctx) override { ... }
+//   };
+//   GROUNDED_REGISTER_NODE(Scale);
+//
+// What a node may rely on:
+// - open() runs once before any process(), close() once after the last,
+//   whether or not inputs ever carried a packet; the scheduler never calls
+//   one node from two threads at once.
+// - process() runs once per input timestamp, in increasing timestamp order;
+//   the packets of all inputs at that timestamp are presented together (an
+//   input without a packet at that timestamp reads as absent). A source (no
+//   inputs) has process() called repeatedly until it calls ctx.stop().
+// - close() runs at end of stream (all inputs closed); a collecting node emits
+//   its data set there.
+// - Nodes must not read wall clocks, global RNGs or hidden threads: use
+//   ctx.rng() and ctx.parallel_for() so results are bit-identical on any
+//   thread count.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/contract.h"
+#include "engine/packet.h"
+#include "engine/status.h"
+
+namespace grounded {
+
+namespace detail {
+struct NodeRuntime;
+}
+
+class Context {
+ public:
+  explicit Context(detail::NodeRuntime* runtime) : rt_(runtime) {}
+
+  const std::string& node_id() const;
+  const std::string& node_type() const;
+
+  // --- parameters (validated at load; defaults filled in) -----------------
+  const nlohmann::json& param_json(std::string_view name) const;
+  template <class T>
+  T param(std::string_view name) const {
+    return param_json(name).get<T>();
+  }
+
+  // --- inputs at the current timestamp ------------------------------------
+  Timestamp timestamp() const;
+  bool wired(std::string_view input) const;  // optional inputs may be unwired
+  bool has(std::string_view input) const;    // a packet at this timestamp
+  const Packet& packet(std::string_view input) const;
+  template <class T>
+  const T& input(std::string_view name) const {
+    return packet(name).get<T>();
+  }
+
+  // --- outputs ---------------------------------------------------------------
+  // Timestamps on one stream must strictly increase. Without an explicit time
+  // a packet is stamped with the current input timestamp in process(), and
+  // with the next free timestamp of the stream in a source or in close().
+  void emit_packet(std::string_view output, Packet packet);
+  template <class T>
+  void emit(std::string_view output, T value, std::shared_ptr<const Metadata> meta = nullptr) {
+    emit_packet(output, Packet::make<T>(std::move(value), default_output_time(output), meta ? meta : current_meta()));
+  }
+  template <class T>
+  void emit_at(std::string_view output, T value, Timestamp ts, std::shared_ptr<const Metadata> meta = nullptr) {
+    emit_packet(output, Packet::make<T>(std::move(value), ts, std::move(meta)));
+  }
+  Timestamp default_output_time(std::string_view output) const;
+  // The metadata of the first input packet at this timestamp, if any.
+  std::shared_ptr<const Metadata> current_meta() const;
+  bool output_wired(std::string_view output) const;
+
+  // --- sources ---------------------------------------------------------------
+  void stop();  // no more packets from this source
+  bool stopped() const;
+
+  // --- results.json and files -------------------------------------------------
+  // The value stored under results[<node id>] (deterministic content only).
+  nlohmann::json& result();
+  // A path for a file this node writes; relative paths resolve under the
+  // run's output directory, which exists.
+  std::filesystem::path output_path(const std::string& path) const;
+  // Absolute paths as given; relative ones against the graph file's folder.
+  std::filesystem::path input_path(const std::string& path) const;
+
+  // --- determinism helpers -------------------------------------------------
+  // Seeded from (graph seed, node id), never from time.
+  std::mt19937_64& rng();
+  uint64_t seed() const;
+  // Runs body(begin, end) over [0, n) in chunks of `grain`, on the run's
+  // threads (the caller takes part). Chunk boundaries depend only on n and
+  // grain, so a body that writes disjoint outputs per index is deterministic.
+  void parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_t)>& body) const;
+  int threads() const;
+
+  // A note for the user on stderr (progress-style, not for results).
+  void note(const std::string& text) const;
+
+ private:
+  detail::NodeRuntime* rt_;
+};
+
+class Node {
+ public:
+  virtual ~Node() = default;
+  virtual Status open(Context&) { return {}; }
+  virtual Status process(Context& ctx) = 0;
+  virtual Status close(Context&) { return {}; }
+};
+
+// Turns an algorithm's std::exception into an engine Error naming the node.
+Status node_error(const Context& ctx, const std::string& message);
+
+}  // namespace grounded

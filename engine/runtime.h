@@ -1,0 +1,46 @@
+// Internal: the scheduler's per-node state behind a Context. Not installed.
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "engine/graph_validate.h"
+#include "engine/node.h"
+#include "engine/thread_pool.h"
+
+namespace grounded::detail {
+
+struct RunShared {
+  const ValidatedGraph* graph = nullptr;
+  ThreadPool* pool = nullptr;
+  std::filesystem::path output_dir;
+  std::filesystem::path graph_dir;
+  bool progress = false;
+};
+
+struct NodeRuntime {
+  const NodeInstance* inst = nullptr;
+  int index = -1;
+  RunShared* shared = nullptr;
+  std::unique_ptr<Node> node;
+
+  std::vector<std::deque<Packet>> queues;  // per input port
+  std::vector<Packet> current;             // per input port, at current_ts (or empty)
+  Timestamp current_ts = kTimestampMin;
+  enum class Phase { Open, Process, Source, Close } phase = Phase::Open;
+
+  std::vector<std::vector<Packet>> pending;  // per output port, emitted by the running task
+  std::vector<Timestamp> next_free;          // per output port: earliest allowed next timestamp
+
+  bool stopped = false;  // sources: no more packets
+  bool closed = false;
+  nlohmann::json result;
+  uint64_t seed = 0;
+  std::mt19937_64 rng;
+  std::optional<Error> error;  // a contract violation seen inside the task
+  int idle_source_steps = 0;
+};
+
+}  // namespace grounded::detail

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs grounded from BUILD into a prefix, builds this plugin against it
+# with find_package(grounded), and runs a graph that uses the plugin's node.
+# Usage: check.sh BUILD_DIR WORK_DIR
+set -euo pipefail
+build="$1"
+work="$2"
+here="$(cd "$(dirname "$0")" && pwd)"
+rm -rf "$work"
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+cmake -S "$here" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/build" >/dev/null
+"$work/prefix/bin/grounded" nodes --plugin "$work/build/libscale_nodes.so" | grep -q '^example.Scale '
+"$work/prefix/bin/grounded" run --plugin "$work/build/libscale_nodes.so" "$here/scale.yaml" --out "$work/run" >/dev/null
+python3 - "$work/run/results.json" "$here/../../graphs/data/three_blobs.csv" <<'PY'
+import csv, json, sys
+scaled = json.load(open(sys.argv[1]))["results"]["scaled"]["values"]
+rows = [[float(v) for v in r[1:]] for r in list(csv.reader(open(sys.argv[2])))[1:]]
+assert len(scaled) == len(rows) == 150, (len(scaled), len(rows))
+for got, src in zip(scaled, rows):
+    assert all(abs(g - 10 * s) < 1e-9 for g, s in zip(got, src)), (got, src)
+print("plugin example ok: 150 rows scaled by 10")
+PY

@@ -1,0 +1,1 @@
+grounded_algorithm_library(FAMILY data DEPS Eigen3::Eigen)

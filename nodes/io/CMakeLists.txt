@@ -1,0 +1,1 @@
+grounded_algorithm_library(FAMILY io DEPS grounded_data)

@@ -1,0 +1,5 @@
+graph: broken
+nodes:
+  - id: a
+    type: test.Counter
+    outputs: {out: x

@@ -1,0 +1,6 @@
+graph: g
+node:
+  - id: a
+nodes:
+  - id: a
+    type: test.Counter

@@ -1,0 +1,5 @@
+graph: g
+nodes:
+  - id: a
+    type: test.Counter
+    param: {count: 3}

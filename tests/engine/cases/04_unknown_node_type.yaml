@@ -1,0 +1,4 @@
+graph: g
+nodes:
+  - id: a
+    type: test.Countr

@@ -1,0 +1,6 @@
+graph: g
+nodes:
+  - id: a
+    type: test.Counter
+  - id: a
+    type: test.Counter

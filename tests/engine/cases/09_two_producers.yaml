@@ -1,0 +1,8 @@
+graph: g
+nodes:
+  - id: a
+    type: test.Counter
+    outputs: {out: x}
+  - id: b
+    type: test.Counter
+    outputs: {out: x}

@@ -1,0 +1,4 @@
+graph: g
+nodes:
+  - id: s
+    type: test.Sink

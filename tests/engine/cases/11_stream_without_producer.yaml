@@ -1,0 +1,8 @@
+graph: g
+nodes:
+  - id: a
+    type: test.Counter
+    outputs: {out: numbers}
+  - id: s
+    type: test.Sink
+    inputs: {in: number}

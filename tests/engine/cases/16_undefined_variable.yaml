@@ -1,0 +1,6 @@
+graph: g
+params: {trials: 5}
+nodes:
+  - id: a
+    type: test.Counter
+    params: {count: "${trails}"}

@@ -1,0 +1,3 @@
+graph: g
+nodes:
+  - include: parts/not_there.yaml

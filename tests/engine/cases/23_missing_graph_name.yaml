@@ -1,0 +1,3 @@
+nodes:
+  - id: a
+    type: test.Counter
