@@ -14,6 +14,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "nodes/sequence/all_pairs.h"
 
@@ -26,6 +27,12 @@ std::size_t levenshtein(std::span<const int> a, std::span<const int> b);
 // an edit costs 1). Throws std::invalid_argument for threads < 1, an
 // unsupported ISA, or a string longer than 2^24 bytes.
 Eigen::MatrixXf levenshtein_all_pairs(std::span<const std::string> strings, int threads = 1,
+                                      Isa isa = Isa::kAuto);
+
+// The same for integer sequences (e.g. dependency-graph codes 0..7 or SOM
+// states); throws std::invalid_argument naming the sequence and position of
+// a negative symbol.
+Eigen::MatrixXf levenshtein_all_pairs(std::span<const std::vector<int>> sequences, int threads = 1,
                                       Isa isa = Isa::kAuto);
 
 }  // namespace grounded::sequence

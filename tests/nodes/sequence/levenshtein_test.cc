@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,19 @@ TEST(Levenshtein, AllPairsEqualsPairwiseOnEveryIsa) {
     }
   }
   EXPECT_EQ(levenshtein_all_pairs(strings)(3, 4), 3.0f);
+}
+
+TEST(Levenshtein, AllPairsOfIntegerSequences) {
+  const std::vector<std::vector<int>> seqs{{0, 1, 2, 5, 8, 8, 7}, {0, 0, 1, 4, 8, 7}, {}, {7, 100000, 7}};
+  const Eigen::MatrixXf d = levenshtein_all_pairs(seqs, 2);
+  for (std::size_t i = 0; i < seqs.size(); ++i) {
+    for (std::size_t j = 0; j < seqs.size(); ++j) {
+      EXPECT_EQ(d(i, j), static_cast<float>(levenshtein(seqs[i], seqs[j]))) << i << "," << j;
+    }
+  }
+  EXPECT_EQ(d(0, 1), 4.0f);
+  const std::vector<std::vector<int>> bad{{0}, {1, -2}};
+  EXPECT_THROW(levenshtein_all_pairs(bad), std::invalid_argument);
 }
 
 }  // namespace
