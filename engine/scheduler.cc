@@ -1,6 +1,7 @@
 #include "engine/scheduler.h"
 
 #include <chrono>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 
@@ -84,9 +85,27 @@ class Run {
       ++report_.rounds;
       pool_.run(tasks.size(), [&](size_t k) { run_task(tasks[k]); });
       for (auto& t : tasks) GROUNDED_RETURN_IF_ERROR(commit(t));
+      if (options_.progress) show_progress(false);
     }
+    if (options_.progress) show_progress(true);
     collect_results();
     return {};
+  }
+
+  // A status line on stderr (terminals only; wall time here is display, not
+  // data): rounds, packets, nodes done, elapsed.
+  void show_progress(bool final) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!final && now - last_progress_ < std::chrono::milliseconds(500)) return;
+    last_progress_ = now;
+    uint64_t packets = 0;
+    for (auto n : report_.packets_per_stream) packets += n;
+    size_t closed = 0;
+    for (const auto& rt : nodes_) closed += rt.closed ? 1 : 0;
+    std::fprintf(stderr, "\r[grounded] %zu/%zu nodes done, %llu packets, %llu rounds, %.1f s%s", closed, nodes_.size(),
+                 (unsigned long long)packets, (unsigned long long)report_.rounds,
+                 std::chrono::duration<double>(now - started_).count(), final ? "\n" : "");
+    std::fflush(stderr);
   }
 
   void collect_results() {
@@ -283,6 +302,8 @@ class Run {
   detail::RunShared shared_;
   std::vector<StreamState> streams_;
   std::vector<NodeRuntime> nodes_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_progress_ = started_;
 };
 
 }  // namespace

@@ -1,0 +1,1 @@
+grounded_add_bench(engine_overhead SOURCES engine_overhead.cc LIBS grounded_engine)
