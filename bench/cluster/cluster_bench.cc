@@ -37,45 +37,50 @@ Eigen::MatrixXd blobs(int n, int d, int blobs, std::uint64_t seed) {
   return p;
 }
 
+// Times run() and reports the number it returns (k, ANMI) as a counter.
+template <typename Run>
+void measure(benchmark::State& state, const char* counter, Run run) {
+  double value = 0.0;
+  for (auto _ : state) value = run();
+  state.counters[counter] = value;
+}
+
 void BM_XMeans(benchmark::State& state) {
   const Eigen::MatrixXd p = blobs(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), 5, 1);
-  int k = 0;
-  for (auto _ : state) {
+  measure(state, "k", [&] {
     const auto r = grounded::cluster::xmeans(p, {.k_max = 20, .seed = 7});
-    k = r.k;
     benchmark::DoNotOptimize(r.labels.data());
-  }
-  state.counters["k"] = k;
+    return r.k;
+  });
 }
 BENCHMARK(BM_XMeans)->Args({2000, 2})->Args({10000, 33})->Unit(benchmark::kMillisecond);
 
-// Gaussian similarity of 2000 points in 2-D around 5 centres, as an NW-score
-// similarity would be after exp(-cost / sigma).
-void BM_RecursiveNcut(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
+// Gaussian similarity of n points in 2-D around 5 centres, as an NW-score
+// similarity would be after exp(-cost / sigma); W_ii = 1.
+Eigen::MatrixXd similarity(int n) {
   const Eigen::MatrixXd p = blobs(n, 2, 5, 3);
   Eigen::MatrixXd W(n, n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) W(i, j) = std::exp(-(p.row(i) - p.row(j)).squaredNorm() / 8.0);
   }
-  int k = 0;
-  for (auto _ : state) {
+  return W;
+}
+
+void BM_RecursiveNcut(benchmark::State& state) {
+  const Eigen::MatrixXd W = similarity(static_cast<int>(state.range(0)));
+  measure(state, "k", [&] {
     const auto r = grounded::cluster::recursive_ncut(W);
-    k = r.k;
     benchmark::DoNotOptimize(r.labels.data());
-  }
-  state.counters["k"] = k;
+    return r.k;
+  });
 }
 BENCHMARK(BM_RecursiveNcut)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 // The eigen-solve alone, Lanczos versus Eigen's dense solver, at n = 2000.
 void BM_SecondEigenpair(benchmark::State& state) {
   const int n = 2000;
-  const Eigen::MatrixXd p = blobs(n, 2, 5, 3);
-  Eigen::MatrixXd W(n, n);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) W(i, j) = i == j ? 0.0 : std::exp(-(p.row(i) - p.row(j)).squaredNorm() / 8.0);
-  }
+  Eigen::MatrixXd W = similarity(n);
+  W.diagonal().setZero();  // as recursive_ncut does by default
   const int dense_limit = state.range(0) ? n : 0;
   for (auto _ : state) {
     const auto e = grounded::cluster::second_eigenpair(W, {.dense_limit = dense_limit});
@@ -106,13 +111,11 @@ std::vector<std::vector<int>> twelve_labelings(int n) {
 
 void BM_Consensus(benchmark::State& state) {
   const auto labelings = twelve_labelings(static_cast<int>(state.range(0)));
-  double anmi = 0.0;
-  for (auto _ : state) {
+  measure(state, "anmi", [&] {
     const auto r = grounded::cluster::consensus(labelings);
-    anmi = r.anmi;
     benchmark::DoNotOptimize(r.labels.data());
-  }
-  state.counters["anmi"] = anmi;
+    return r.anmi;
+  });
 }
 BENCHMARK(BM_Consensus)->Arg(20)->Arg(2000)->Unit(benchmark::kMillisecond);
 
