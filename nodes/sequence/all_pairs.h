@@ -18,6 +18,9 @@
 // AVX-512F chosen at run time with __builtin_cpu_supports); every query runs
 // against a group with a per-group substitution profile, the DP tiled into
 // column blocks and skewed strips of rows. Only the upper triangle is computed.
+// Memory: besides the n × n result, each thread holds one profile of
+// 4·W·m·L bytes (m states, L the longest sequence): 2.6 MB for a 10×10 grid
+// and L = 400 with AVX-512, 10 MB for 20×20.
 #pragma once
 
 #include <Eigen/Core>
