@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sim/render/demo_scene.h"
 #include "sim/world/world.h"
 
 namespace grounded::sim {
@@ -73,18 +74,6 @@ std::vector<Primitive> link_parts(int i) {
 }
 
 double hinge_rate(dJointID j) { return dJointGetHingeAngleRate(j); }
-
-Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear().col(0) = x;
-  t.linear().col(1) = y;
-  t.linear().col(2) = z;
-  t.translation() = eye;
-  return t;
-}
 
 }  // namespace
 
@@ -441,11 +430,11 @@ std::vector<ProprioSample> Robot::drain_proprioception() {
   return out;
 }
 
-Eigen::Isometry3d Robot::zcam_pose() const {
+Eigen::Isometry3d Robot::zcam_pose() {
   return look_at(Eigen::Vector3d(-0.10, 0.0, 0.80), Eigen::Vector3d(0.55, -0.05, 0.0));
 }
 
-Eigen::Isometry3d Robot::head_camera_pose(int index) const {
+Eigen::Isometry3d Robot::head_camera_pose(int index) {
   const double y = index == 0 ? 0.05 : -0.05;
   return look_at(Eigen::Vector3d(-0.06, y, 0.70), Eigen::Vector3d(0.55, -0.05, 0.0));
 }

@@ -127,9 +127,10 @@ class Robot {
   void reset();
   // Torso, head and arm mounts: static visuals for the renderer.
   const std::vector<Primitive>& static_visuals() const { return static_visuals_; }
-  // Where the head's cameras are (world frame; camera x right, y down, z forward).
-  Eigen::Isometry3d zcam_pose() const;
-  Eigen::Isometry3d head_camera_pose(int index) const;  // 0 = left, 1 = right
+  // Where the head's cameras are (world frame; camera x right, y down, z forward). The head does
+  // not move in this model, so these do not depend on the robot's state.
+  static Eigen::Isometry3d zcam_pose();
+  static Eigen::Isometry3d head_camera_pose(int index);  // 0 = left, 1 = right
 
   static constexpr double kControlPeriod = 0.002;  // 500 Hz
 

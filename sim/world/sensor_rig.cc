@@ -1,0 +1,78 @@
+#include "sim/world/sensor_rig.h"
+
+#include <stdexcept>
+
+#include "sim/robot/robot.h"
+
+namespace grounded::sim {
+namespace {
+
+// SplitMix64 (Steele, Lea, Flood 2014): independent seeds for each camera from one seed.
+std::uint64_t derive(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+ZCamOptions zcam_options(const SensorRigConfig& c) {
+  ZCamOptions o;
+  o.add_noise = c.add_noise;
+  o.seed = derive(c.seed, 0);
+  return o;
+}
+
+}  // namespace
+
+SensorRig::SensorRig(World& world, SensorRigConfig config)
+    : world_(world), config_(config), zcam_(zcam_options(config)) {
+  if (!(config_.zcam_fps > 0) || !(config_.head_fps > 0))
+    throw std::invalid_argument("SensorRigConfig: zcam_fps and head_fps must be positive");
+  for (int i = 0; i < 2; ++i) {
+    ColourCameraOptions o;
+    o.add_noise = config_.add_noise;
+    o.seed = derive(config_.seed, 1 + i);
+    head_.emplace_back(o);
+  }
+}
+
+Eigen::Isometry3d SensorRig::zcam_pose() const { return Robot::zcam_pose(); }
+
+Eigen::Isometry3d SensorRig::head_camera_pose(int index) const { return Robot::head_camera_pose(index); }
+
+void SensorRig::step() {
+  world_.step();
+  const double t = world_.time() + 1e-9;
+  const bool zcam_due = config_.zcam && t >= static_cast<double>(zcam_next_) / config_.zcam_fps;
+  const bool head_due = config_.head_cameras && t >= static_cast<double>(head_next_) / config_.head_fps;
+  if (!zcam_due && !head_due) return;
+  const SceneView scene = world_.scene_view();
+  if (zcam_due) {
+    rgbd_.push_back({world_.time(), zcam_next_, zcam_.capture(scene, zcam_pose(), zcam_next_)});
+    ++zcam_next_;
+  }
+  if (head_due) {
+    for (int i = 0; i < 2; ++i)
+      images_.push_back({world_.time(), i, head_next_, head_[i].capture(scene, head_camera_pose(i), head_next_)});
+    ++head_next_;
+  }
+}
+
+void SensorRig::run_for(double seconds) {
+  const auto n = static_cast<long long>(seconds / world_.config().dt + 0.5);
+  for (long long i = 0; i < n; ++i) step();
+}
+
+std::vector<TimedRgbd> SensorRig::drain_rgbd() {
+  std::vector<TimedRgbd> out;
+  out.swap(rgbd_);
+  return out;
+}
+
+std::vector<TimedImage> SensorRig::drain_head_images() {
+  std::vector<TimedImage> out;
+  out.swap(images_);
+  return out;
+}
+
+}  // namespace grounded::sim
