@@ -28,7 +28,8 @@
 // (ClusterPack's count weighting). Output labels are renumbered 0.. in order of
 // first appearance.
 // Determinism: METIS and the hypergraph partitioner are seeded from `seed`;
-// same inputs + seed = same output. Thread-safe.
+// same inputs + seed = same output. Calls METIS, so run one consensus at a
+// time (see graph_partition.h).
 #pragma once
 
 #include <Eigen/Core>

@@ -4,7 +4,8 @@
 // vertex weight: recursive bisection keeps parts within 0.1 % of the target,
 // k-way within 3 % (METIS's default imbalance).
 // Determinism: METIS's own generator is seeded from `seed`; the same graph and
-// seed give the same partition. Thread-safe (METIS keeps no global state).
+// seed give the same partition. Thread-safety is METIS's: 5.1 is not
+// documented as reentrant, so partition from one thread at a time.
 #pragma once
 
 #include <cstdint>

@@ -15,6 +15,7 @@
 // Balance: each side of a bisection weighs at most max(ceil(t), (1 + imbalance) t)
 // for its target weight t (hMETIS's UBfactor 5 is imbalance 0.05 per bisection).
 // Determinism: all randomness from `seed`; gain ties go to the lower vertex.
+// Thread-safe (no shared state).
 #pragma once
 
 #include <cstdint>

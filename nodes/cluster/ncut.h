@@ -23,6 +23,7 @@
 // generalised eigenvector is not unique there); Shi & Malik's eigenvector
 // stability check is not done (alpha and beta decide).
 // Determinism: no randomness; the same W gives the same output bits.
+// Thread-safe (no shared state).
 #pragma once
 
 #include <Eigen/Core>
@@ -48,7 +49,8 @@ struct NcutNode {
   int right = -1;
   int label = -1;          // cluster label of a leaf; -1 for an inner node
   bool tried = false;      // whether a split was attempted (false: too small)
-  double ncut = 0.0;       // best Ncut found when tried (accepted iff < alpha)
+  double ncut = 0.0;       // best Ncut found when tried (accepted iff < alpha); DBL_MAX
+                           // when the eigenvector is constant (no threshold exists)
   double lambda = 0.0;     // second generalised eigenvalue when tried (0 if disconnected)
 };
 
