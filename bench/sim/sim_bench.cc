@@ -4,10 +4,12 @@
 // closes and opens. 10 s of simulated time per iteration.
 //   bench_sim --benchmark_filter=Physics   physics alone
 //   bench_sim --benchmark_filter=Sensors   plus the ZCam (20 fps RGB-D) and two head cameras (15 fps)
-// Counter rtf = simulated seconds / wall seconds.
+// Counters: rtf = simulated seconds / wall seconds; rtf_cpu = simulated seconds / CPU seconds of
+// the stepping thread (the same on an idle machine; fairer on a loaded one).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <numbers>
 
@@ -68,7 +70,7 @@ void run(benchmark::State& state, bool sensors) {
   const ObjectSpec bucket = find_object(load_shipped_object_set("ch5"), "red_bucket").spec;
   const BlockSpec block = find_block(load_shipped_blocks(), "small_block");
   const double seconds = 10.0;
-  double wall = 0, contacts = 0;
+  double wall = 0, cpu = 0, contacts = 0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
     state.PauseTiming();
@@ -80,12 +82,18 @@ void run(benchmark::State& state, bool sensors) {
     if (sensors) rig = std::make_unique<SensorRig>(*w, SensorRigConfig{});
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
+    timespec c0{}, c1{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
     trial(*w, rig.get(), e, seconds);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
     contacts += static_cast<double>(w->drain_contact_events().size());
     benchmark::DoNotOptimize(w->state_hash());
   }
   state.counters["rtf"] = seconds * static_cast<double>(state.iterations()) / wall;
+  // On a shared (loaded) machine the thread's CPU time is the fairer measure of one core.
+  state.counters["rtf_cpu"] = seconds * static_cast<double>(state.iterations()) / cpu;
   state.counters["contact_events_per_sim_s"] = contacts / (seconds * static_cast<double>(state.iterations()));
 }
 
