@@ -80,6 +80,7 @@ double hinge_rate(dJointID j) { return dJointGetHingeAngleRate(j); }
 // ---------------------------------------------------------------- Arm
 
 void Arm::set_joint_targets(const Vector7d& q) {
+  linear_active_ = false;
   for (int i = 0; i < 7; ++i)
     if (!std::isfinite(q[i])) throw std::invalid_argument("set_joint_targets: joint " + std::to_string(i) + " is not finite");
   target_ = WamModel::clamp(q);
@@ -128,11 +129,35 @@ Eigen::Matrix3d Arm::palm_down(double yaw) {
 IkResult Arm::move_grasp_to(const Eigen::Isometry3d& target, const IkOptions& options) {
   const Eigen::Isometry3d base_target = world_from_base_.inverse() * target;
   const IkResult r = solve_ik(joint_targets(), base_target, Eigen::Isometry3d(Eigen::Translation3d(0, 0, kGraspOffset)), options);
-  set_joint_targets(r.q);
+  set_joint_targets(r.q);  // also cancels a linear move
   return r;
 }
 
+void Arm::move_grasp_linear(const Eigen::Isometry3d& target, double duration_s) {
+  if (!(duration_s > 0)) throw std::invalid_argument("move_grasp_linear: duration_s must be positive");
+  linear_from_ = grasp_pose();
+  linear_to_ = target;
+  linear_duration_ = duration_s;
+  linear_elapsed_ = 0;
+  linear_active_ = true;
+}
+
 void Arm::tick(double dtc) {
+  if (linear_active_) {
+    linear_elapsed_ += dtc;
+    const double x = std::min(1.0, linear_elapsed_ / linear_duration_);
+    const double s = x * x * (3 - 2 * x);  // smoothstep: zero speed at both ends
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = (1 - s) * linear_from_.translation() + s * linear_to_.translation();
+    pose.linear() = Eigen::Quaterniond(linear_from_.rotation()).slerp(s, Eigen::Quaterniond(linear_to_.rotation()))
+                        .toRotationMatrix();
+    IkOptions o;
+    o.max_iterations = 30;
+    const IkResult r = solve_ik(target_, world_from_base_.inverse() * pose,
+                                Eigen::Isometry3d(Eigen::Translation3d(0, 0, kGraspOffset)), o);
+    target_ = r.q;
+    if (x >= 1.0) linear_active_ = false;
+  }
   const Vector7d q = joint_positions();
   const Vector7d& effort = WamModel::effort_limits();
   for (int i = 0; i < 7; ++i) {

@@ -92,6 +92,11 @@ class Arm {
   Eigen::Isometry3d world_from_base() const { return world_from_base_; }
   // DLS IK for the grasp point at `target` (world), then set_joint_targets. Returns the IK result.
   IkResult move_grasp_to(const Eigen::Isometry3d& target, const IkOptions& options = {});
+  // Moves the grasp point along a straight line (orientation by slerp) to `target` over
+  // `duration_s` of simulated time, re-solving the IK (warm-started DLS) at every control tick.
+  // A later set_joint_targets or move_grasp_to cancels it.
+  void move_grasp_linear(const Eigen::Isometry3d& target, double duration_s);
+  bool moving_linear() const { return linear_active_; }
   // A palm-down orientation (palm z = world -z) with the fingers' closing direction along `yaw`.
   static Eigen::Matrix3d palm_down(double yaw);
 
@@ -109,6 +114,9 @@ class Arm {
   Vector7d target_ = Vector7d::Zero(), reference_ = Vector7d::Zero(), reference_velocity_ = Vector7d::Zero();
   double max_speed_ = 1.0;
   double kv_ = 25.0;  // 1/s, position-error gain of the velocity servo
+  bool linear_active_ = false;
+  Eigen::Isometry3d linear_from_, linear_to_;
+  double linear_duration_ = 0, linear_elapsed_ = 0;
   Hand hand_;
 };
 

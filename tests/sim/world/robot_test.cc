@@ -136,3 +136,45 @@ TEST(Robot, HandHoldsTheBlockByFrictionWhileTheArmMoves) {
 
 }  // namespace
 }  // namespace grounded::sim
+
+namespace grounded::sim {
+namespace {
+
+// Rim grasp of a bucket: straight-line descent (the hand does not touch the rim on the way),
+// close, lift. Friction alone does not hold a 0.3 kg bucket by its 8 mm rim in this model (it
+// pivots out of the pinch), so this is the case the grasp assist is for; it must engage.
+TEST(Robot, StraightLineDescentAndAssistedRimGraspLiftsABucket) {
+  WorldConfig c;
+  c.grasp_assist = true;
+  World w(c);
+  Arm& arm = w.robot().arm(0);
+  const ObjectSpec o = find_object(load_shipped_object_set("ch5"), "red_bucket").spec;
+  const int obj = w.load_object(o, Placement{0.55, -0.1, 0});
+  const double rim_y = -0.1 - (0.5 * o.top.x() - 0.5 * o.wall);
+  const double z = o.height + 0.035;  // open fingertips 5 cm below the rim
+  Eigen::Isometry3d t(Eigen::Translation3d(0.55, rim_y, z + 0.15));
+  t.linear() = Arm::palm_down(-M_PI / 2);  // F3 outside the wall, F1 and F2 inside
+  arm.move_grasp_to(t);
+  w.step_for(2.5);
+  t.translation().z() = z;
+  arm.move_grasp_linear(t, 1.5);
+  double max_path_error = 0;
+  for (int k = 0; k < 2000; ++k) {
+    w.step();
+    const Eigen::Vector3d g = arm.grasp_pose().translation();
+    max_path_error = std::max(max_path_error, (g.head<2>() - Eigen::Vector2d(0.55, rim_y)).norm());
+  }
+  EXPECT_FALSE(arm.moving_linear());
+  EXPECT_LT(max_path_error, 0.01);  // a straight vertical line
+  EXPECT_LT((w.pose(obj).translation() - Eigen::Vector3d(0.55, -0.1, 0)).norm(), 0.005);  // untouched
+  arm.hand().close();
+  w.step_for(1.0);
+  EXPECT_TRUE(arm.hand().grasp_assist_engaged());
+  t.translation().z() = z + 0.15;
+  arm.move_grasp_linear(t, 1.5);
+  w.step_for(2.0);
+  EXPECT_NEAR(w.pose(obj).translation().z(), 0.15, 0.02);
+}
+
+}  // namespace
+}  // namespace grounded::sim
