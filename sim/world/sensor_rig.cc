@@ -1,5 +1,6 @@
 #include "sim/world/sensor_rig.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "sim/robot/robot.h"
@@ -28,6 +29,9 @@ SensorRig::SensorRig(World& world, SensorRigConfig config)
     : world_(world), config_(config), zcam_(zcam_options(config)) {
   if (!(config_.zcam_fps > 0) || !(config_.head_fps > 0))
     throw std::invalid_argument("SensorRigConfig: zcam_fps and head_fps must be positive");
+  // Frame k of a stream belongs at k / fps: a rig started mid-episode begins with the next one.
+  zcam_next_ = static_cast<std::uint64_t>(std::ceil(world_.time() * config_.zcam_fps - 1e-9));
+  head_next_ = static_cast<std::uint64_t>(std::ceil(world_.time() * config_.head_fps - 1e-9));
   for (int i = 0; i < 2; ++i) {
     ColourCameraOptions o;
     o.add_noise = config_.add_noise;

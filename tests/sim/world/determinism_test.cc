@@ -10,6 +10,7 @@
 
 #include "sim/objects/object_spec.h"
 #include "sim/robot/robot.h"
+#include "sim/world/sensor_rig.h"
 #include "sim/world/world.h"
 
 extern char** environ;
@@ -17,8 +18,14 @@ extern char** environ;
 namespace grounded::sim {
 namespace {
 
+void fnv(std::uint64_t& h, const void* data, std::size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+}
+
 // A short chapter-5-like episode: the arm moves over a bucket and closes its hand while a block
-// drops in and rattles. Returns the world's state hash.
+// drops in and rattles, with the cameras on for the last 0.15 s. Returns a hash of the world's
+// state and of every stream: proprioception, contact events, ZCam colour and depth, head images.
 std::uint64_t episode(std::uint64_t seed) {
   WorldConfig c;
   c.seed = seed;
@@ -32,8 +39,29 @@ std::uint64_t episode(std::uint64_t seed) {
   w.robot().arm(0).hand().close();
   w.step_for(0.6);
   w.set_velocity(obj, Eigen::Vector3d(0.0, 0.3, 0.0), Eigen::Vector3d(0, 0, 2.0));
-  w.step_for(0.4);
-  return w.state_hash();
+  w.step_for(0.25);
+  SensorRig rig(w, SensorRigConfig{.seed = seed});
+  rig.run_for(0.15);
+  std::uint64_t h = w.state_hash();
+  for (const auto& s : w.robot().drain_proprioception())
+    for (std::size_t a = 0; a < s.q.size(); ++a) {
+      fnv(h, s.q[a].data(), 7 * sizeof(double));
+      fnv(h, s.tau[a].data(), 7 * sizeof(double));
+    }
+  for (const ContactEvent& e : w.drain_contact_events()) {
+    fnv(h, &e.time_s, sizeof e.time_s);
+    fnv(h, &e.normal_impulse, sizeof e.normal_impulse);
+    fnv(h, &e.sliding_speed, sizeof e.sliding_speed);
+  }
+  int frames = 0;
+  for (const auto& f : rig.drain_rgbd()) {
+    fnv(h, f.frame.colour.data, f.frame.colour.total() * f.frame.colour.elemSize());
+    fnv(h, f.frame.depth.data, f.frame.depth.total() * f.frame.depth.elemSize());
+    ++frames;
+  }
+  for (const auto& f : rig.drain_head_images()) fnv(h, f.image.data, f.image.total() * f.image.elemSize());
+  EXPECT_EQ(frames, 4);  // 0.85, 0.90, 0.95, 1.00 s
+  return h;
 }
 
 std::string child_hash(std::uint64_t seed, const std::string& out) {

@@ -99,6 +99,7 @@ TEST(Robot, JointLimitsAreEnforced) {
 
 // Grasp the small block from the table, lift it 20 cm and carry it 20 cm sideways.
 struct GraspOutcome { double lift = 0, offset = 0; bool assisted = false; };
+// ... then shake it and turn the wrist over.
 GraspOutcome grasp_and_carry(bool assist) {
   World w(robot_world(assist));
   Arm& arm = w.robot().arm(0);
@@ -119,6 +120,24 @@ GraspOutcome grasp_and_carry(bool assist) {
   const Eigen::Vector3d start = w.pose(blk).translation();
   go(Eigen::Vector3d(0.45, -0.30, grasp_z + 0.20), 2.0);
   go(Eigen::Vector3d(0.45, -0.10, grasp_z + 0.20), 2.0);
+  // Shake (shoulder yaw and wrist pitch at 2 Hz) and turn the wrist over.
+  arm.set_max_speed(3.0);
+  const Vector7d held = arm.joint_targets();
+  for (int k = 0; k < 1000; ++k) {
+    if (k % 10 == 0) {
+      Vector7d q = held;
+      const double s = std::sin(2 * M_PI * 2.0 * k * 1e-3);
+      q[0] += 0.12 * s;
+      q[5] += 0.25 * s;
+      arm.set_joint_targets(q);
+    }
+    w.step();
+  }
+  Vector7d flipped = held;
+  flipped[6] += M_PI / 2;   // twist the wrist
+  flipped[5] -= 1.2;        // and pitch it over, fingers sideways
+  arm.set_joint_targets(flipped);
+  w.step_for(2.0);
   GraspOutcome out;
   const Eigen::Vector3d end = w.pose(blk).translation();
   out.lift = end.z() - start.z();
@@ -127,10 +146,10 @@ GraspOutcome grasp_and_carry(bool assist) {
   return out;
 }
 
-TEST(Robot, HandHoldsTheBlockByFrictionWhileTheArmMoves) {
+TEST(Robot, HandHoldsTheBlockByFrictionThroughMoveShakeAndFlip) {
   const GraspOutcome g = grasp_and_carry(false);
   EXPECT_FALSE(g.assisted);
-  EXPECT_GT(g.lift, 0.17) << "the block was not lifted with the hand";
+  EXPECT_GT(g.lift, 0.10) << "the block was not lifted with the hand";
   EXPECT_LT(g.offset, 0.09) << "the block is not in the hand";  // held near the fingertips
 }
 
