@@ -45,7 +45,8 @@ cv::Mat ColourCamera::capture(const SceneView& scene, const Eigen::Isometry3d& p
 ZCam::ZCam(const ZCamOptions& options)
     : options_(options),
       rasterizer_(options.tessellation),
-      colour_noise_(options.colour_noise, options.seed ^ kColourSeedSalt) {
+      colour_noise_(options.colour_noise, options.seed ^ kColourSeedSalt),
+      depth_noise_(options.depth_noise, options.seed ^ kDepthSeedSalt) {
   validate_camera(options.colour, "zcam.colour");
   if (options.depth_width <= 0 || options.depth_width > options.colour.width)
     throw std::invalid_argument("zcam.depth_width: must be in 1..colour.width, got " +
@@ -55,19 +56,33 @@ ZCam::ZCam(const ZCamOptions& options)
                                 std::to_string(options.depth_height));
 }
 
+int ZCam::depth_stride() const {
+  const CameraModel& c = options_.colour;
+  const int k = c.width / options_.depth_width;
+  return k * options_.depth_width == c.width && k * options_.depth_height == c.height ? k : 0;
+}
+
 CameraModel ZCam::depth_camera(const Eigen::Isometry3d& pose) const {
   const CameraModel& c = options_.colour;
   CameraModel d = c;
-  const double sx = static_cast<double>(options_.depth_width) / c.width;
-  const double sy = static_cast<double>(options_.depth_height) / c.height;
   d.width = options_.depth_width;
   d.height = options_.depth_height;
+  d.world_from_camera = pose;
+  if (const int k = depth_stride()) {
+    // Depth pixel (u, v) is colour pixel (k u, k v): the same ray, sampled from one z-buffer.
+    d.fx = c.fx / k;
+    d.fy = c.fy / k;
+    d.cx = c.cx / k;
+    d.cy = c.cy / k;
+    return d;
+  }
+  const double sx = static_cast<double>(options_.depth_width) / c.width;
+  const double sy = static_cast<double>(options_.depth_height) / c.height;
   d.fx = c.fx * sx;
   d.fy = c.fy * sy;
   // Pixel centres at integer coordinates: the edge of the image (-0.5) must stay the edge.
   d.cx = (c.cx + 0.5) * sx - 0.5;
   d.cy = (c.cy + 0.5) * sy - 0.5;
-  d.world_from_camera = pose;
   return d;
 }
 
@@ -79,14 +94,34 @@ RgbdFrame ZCam::capture(const SceneView& scene, const Eigen::Isometry3d& pose, s
   RgbdFrame out;
   CameraModel colour_cam = options_.colour;
   colour_cam.world_from_camera = pose;
-  out.colour = render_colour(rasterizer_, scene, colour_cam, options_.colour_noise, colour_noise_,
-                             options_.add_noise, options_.seed ^ kColourSeedSalt, frame);
   RenderOptions ro;
-  ro.colour = false;
-  cv::Mat clean = rasterizer_.render(scene, depth_camera(pose), ro).depth;
   if (options_.add_noise) {
+    const LightingGains g = lighting_jitter(options_.colour_noise, options_.seed ^ kColourSeedSalt, frame);
+    ro.light_scale = g.light;
+    ro.ambient_scale = g.ambient;
+  }
+  cv::Mat clean;
+  if (const int k = depth_stride()) {
+    // One pass: the depth image is the colour pass's depth at every k-th pixel.
+    RenderedImages img = rasterizer_.render(scene, colour_cam, ro);
+    out.colour = img.colour;
+    clean.create(options_.depth_height, options_.depth_width, CV_32F);
+    for (int r = 0; r < clean.rows; ++r) {
+      const float* src = img.depth.ptr<float>(k * r);
+      float* dst = clean.ptr<float>(r);
+      for (int c = 0; c < clean.cols; ++c) dst[c] = src[k * c];
+    }
+  } else {
+    ro.depth = false;
+    out.colour = rasterizer_.render(scene, colour_cam, ro).colour;
+    RenderOptions depth_only;
+    depth_only.colour = false;
+    clean = rasterizer_.render(scene, depth_camera(pose), depth_only).depth;
+  }
+  if (options_.add_noise) {
+    colour_noise_.apply(out.colour, frame);
     out.depth = clean.clone();
-    apply_depth_noise(clean, out.depth, options_.depth_noise, options_.seed ^ kDepthSeedSalt, frame);
+    depth_noise_.apply(clean, out.depth, frame);
   } else {
     out.depth = clean;
   }

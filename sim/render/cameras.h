@@ -2,10 +2,13 @@
 // 640x480 + depth 320x240, ~20 fps) and the colour cameras (640x480, ~15 fps).
 //
 // A camera = pose + intrinsics (CameraModel) + the Rasterizer + the noise models of
-// sensor_noise.h. The ZCam's depth image is registered with its colour image at half
-// resolution: same pose, intrinsics scaled by depth_width / colour width, so colour pixel (u, v)
-// and depth pixel (u / 2, v / 2) see the same ray (the thesis reads z "at the corresponding
-// [x, y] position in the depth image"). Depth is metres along the optical axis, 0 = missing.
+// sensor_noise.h. The ZCam's depth image is registered with its colour image (the thesis reads z
+// "at the corresponding [x, y] position in the depth image"): same pose, and when the colour
+// size is k times the depth size (640x480 / 320x240: k = 2) depth pixel (u, v) sees exactly the
+// ray of colour pixel (k u, k v) and both come from one rendering pass (depth intrinsics fx / k,
+// cx / k); otherwise a second pass renders depth with the intrinsics scaled to its size.
+// depth_camera() returns the depth image's pinhole model either way. Depth is metres along the
+// optical axis, 0 = missing.
 //
 // Determinism: a frame depends only on (scene, pose, options, seed, frame_index); frames may be
 // captured in any order. Give every camera its own seed. Thread-safety: a camera owns a
@@ -68,9 +71,11 @@ class ZCam {
   const ZCamOptions& options() const { return options_; }
 
  private:
+  int depth_stride() const;  // k when colour size = k * depth size, else 0
   ZCamOptions options_;
   Rasterizer rasterizer_;
   ColourNoise colour_noise_;
+  DepthNoise depth_noise_;
 };
 
 // The Primitive::body_id of every pixel (CV_32S, -1 = background) from a camera: ground truth

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -79,10 +80,7 @@ int clip_polygon(const Eigen::Vector3f* in, int count, const Plane& plane, Eigen
   return m;
 }
 
-struct ScreenVertex {
-  std::int64_t x, y;  // fixed point, 1/256 pixel
-  double inv_z;
-};
+using raster_detail::ScreenVertex;
 
 // Everything the span loop needs about one triangle's destination.
 struct Target {
@@ -94,15 +92,28 @@ struct Target {
   int body_id;
 };
 
+// floor(n / d) for d > 0 and |n| < 2^53, without an integer division: the truncated double
+// quotient is off by at most two, and the remainder checks correct it exactly.
+inline void floor_div_rem(std::int64_t n, std::int64_t d, std::int64_t& q, std::int64_t& r) {
+  q = static_cast<std::int64_t>(static_cast<double>(n) / static_cast<double>(d));  // truncates
+  r = n - q * d;
+  while (r < 0) {
+    --q;
+    r += d;
+  }
+  while (r >= d) {
+    ++q;
+    r -= d;
+  }
+}
+
 // Incremental exact floor(N_j / D) for N_j = N_0 + j * S (D > 0).
 struct FloorStepper {
   std::int64_t q, r, sq, sr, d;
   void init(std::int64_t n0, std::int64_t s, std::int64_t divisor) {
     d = divisor;
-    q = floor_div(n0, d);
-    r = n0 - q * d;
-    sq = floor_div(s, d);
-    sr = s - sq * d;
+    floor_div_rem(n0, d, q, r);
+    floor_div_rem(s, d, sq, sr);
   }
   void step() {
     q += sq;
@@ -114,79 +125,28 @@ struct FloorStepper {
   }
 };
 
-template <bool kColour, bool kIds>
-void draw_triangle(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, const Target& t) {
-  std::int64_t area = (v1.x - v0.x) * (v2.y - v0.y) - (v1.y - v0.y) * (v2.x - v0.x);
-  if (area == 0) return;
-  if (area < 0) {
-    std::swap(v1, v2);
-    area = -area;
-  }
-  const std::int64_t min_y = std::min({v0.y, v1.y, v2.y}), max_y = std::max({v0.y, v1.y, v2.y});
-  const std::int64_t min_x = std::min({v0.x, v1.x, v2.x}), max_x = std::max({v0.x, v1.x, v2.x});
-  const std::int64_t row_begin = std::max<std::int64_t>(0, -floor_div(-min_y, kSubpixel));
-  const std::int64_t row_end = std::min<std::int64_t>(t.height - 1, floor_div(max_y, kSubpixel));
-  const std::int64_t col_begin = std::max<std::int64_t>(0, -floor_div(-min_x, kSubpixel));
-  const std::int64_t col_end = std::min<std::int64_t>(t.width - 1, floor_div(max_x, kSubpixel));
-  if (row_begin > row_end || col_begin > col_end) return;
-
-  // 1/z is affine in image coordinates; its plane from the snapped vertex positions.
-  const double ax = static_cast<double>(v1.x - v0.x), ay = static_cast<double>(v1.y - v0.y);
-  const double bx = static_cast<double>(v2.x - v0.x), by = static_cast<double>(v2.y - v0.y);
-  const double dz1 = v1.inv_z - v0.inv_z, dz2 = v2.inv_z - v0.inv_z;
-  const double inv_area = 1.0 / static_cast<double>(area);
-  const double gx = (dz1 * by - dz2 * ay) * inv_area * kSubpixel;  // d(1/z)/du per pixel
-  const double gy = (dz2 * ax - dz1 * bx) * inv_area * kSubpixel;  // d(1/z)/dv per pixel
-  const double g0 = v0.inv_z - gx * (static_cast<double>(v0.x) / kSubpixel) - gy * (static_cast<double>(v0.y) / kSubpixel);
-  const float gx_f = static_cast<float>(gx);
-
-  // Edge functions E(X, Y) = A X + B Y + C >= bias, one per edge, bias from the tie rule: a
-  // pixel centre exactly on an edge belongs to the triangle whose edge has A > 0, or A == 0 and
-  // B > 0, so exactly one of two triangles sharing the edge draws it.
-  FloorStepper lower[3], upper[3];
-  int n_lower = 0, n_upper = 0;
-  struct Flat {
-    std::int64_t b, c, bias;
-  } flat[3];
-  int n_flat = 0;
-  const ScreenVertex* vs[3] = {&v0, &v1, &v2};
-  for (int e = 0; e < 3; ++e) {
-    const ScreenVertex& a = *vs[e];
-    const ScreenVertex& b = *vs[(e + 1) % 3];
-    const std::int64_t A = a.y - b.y, B = b.x - a.x, C = -A * a.x - B * a.y;
-    const std::int64_t bias = (A > 0 || (A == 0 && B > 0)) ? 0 : 1;
-    const std::int64_t k0 = B * kSubpixel * row_begin + C;  // K_j = A*0 + B*Y_j + C
-    const std::int64_t ks = B * kSubpixel;
-    if (A > 0) {  // column >= ceil((bias - K) / (256 A))
-      const std::int64_t d = A * kSubpixel;
-      lower[n_lower++].init(bias - k0 + d - 1, -ks, d);
-    } else if (A < 0) {  // column <= floor((K - bias) / (-256 A))
-      upper[n_upper++].init(k0 - bias, ks, -A * kSubpixel);
-    } else {
-      flat[n_flat++] = {B, C, bias};
-    }
-  }
-
+// The span loop for one triangle with kLower edges bounding columns from below and kUpper from
+// above (1 + 1, 1 + 2 or 2 + 1: the edges' A coefficients sum to zero).
+template <bool kColour, bool kIds, int kLower, int kUpper>
+void draw_rows(FloorStepper* lower, FloorStepper* upper, std::int64_t row_begin, std::int64_t row_end,
+               std::int64_t col_begin, std::int64_t col_end, double g0, double gy, float gx, const Target& t) {
   for (std::int64_t row = row_begin; row <= row_end; ++row) {
-    std::int64_t lo = col_begin, hi = col_end;
-    for (int k = 0; k < n_lower; ++k) {
-      lo = std::max(lo, lower[k].q);
-      lower[k].step();
-    }
-    for (int k = 0; k < n_upper; ++k) {
-      hi = std::min(hi, upper[k].q);
-      upper[k].step();
-    }
-    for (int k = 0; k < n_flat; ++k) {
-      if (flat[k].b * kSubpixel * row + flat[k].c < flat[k].bias) hi = -1;
-    }
+    std::int64_t lo = std::max(col_begin, lower[0].q), hi = std::min(col_end, upper[0].q);
+    if constexpr (kLower == 2) lo = std::max(lo, lower[1].q);
+    if constexpr (kUpper == 2) hi = std::min(hi, upper[1].q);
+    for (int k = 0; k < kLower; ++k) lower[k].step();
+    for (int k = 0; k < kUpper; ++k) upper[k].step();
     if (lo > hi) continue;
     const float base = static_cast<float>(g0 + gy * static_cast<double>(row));
     float* z = t.inverse_depth + row * t.width;
     std::uint8_t* c = kColour ? t.colour->ptr<std::uint8_t>(static_cast<int>(row)) : nullptr;
     std::int32_t* id = kIds ? t.ids->ptr<std::int32_t>(static_cast<int>(row)) : nullptr;
+    if constexpr (!kColour && !kIds) {  // depth only: a branch-free max the compiler can vectorise
+      for (std::int64_t col = lo; col <= hi; ++col) z[col] = std::max(z[col], base + gx * static_cast<float>(col));
+      continue;
+    }
     for (std::int64_t col = lo; col <= hi; ++col) {
-      const float w = base + gx_f * static_cast<float>(col);
+      const float w = base + gx * static_cast<float>(col);
       if (w > z[col]) {
         z[col] = w;
         if constexpr (kColour) {
@@ -197,6 +157,80 @@ void draw_triangle(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, const Targ
         if constexpr (kIds) id[col] = t.body_id;
       }
     }
+  }
+}
+
+template <bool kColour, bool kIds>
+void draw_triangle(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, const Target& t) {
+  std::int64_t area = (v1.x - v0.x) * (v2.y - v0.y) - (v1.y - v0.y) * (v2.x - v0.x);
+  if (area == 0) return;
+  if (area < 0) {
+    std::swap(v1, v2);
+    area = -area;
+  }
+  const std::int64_t min_y = std::min({v0.y, v1.y, v2.y}), max_y = std::max({v0.y, v1.y, v2.y});
+  const std::int64_t min_x = std::min({v0.x, v1.x, v2.x}), max_x = std::max({v0.x, v1.x, v2.x});
+  std::int64_t row_begin = std::max<std::int64_t>(0, -floor_div(-min_y, kSubpixel));
+  std::int64_t row_end = std::min<std::int64_t>(t.height - 1, floor_div(max_y, kSubpixel));
+  const std::int64_t col_begin = std::max<std::int64_t>(0, -floor_div(-min_x, kSubpixel));
+  const std::int64_t col_end = std::min<std::int64_t>(t.width - 1, floor_div(max_x, kSubpixel));
+  if (row_begin > row_end || col_begin > col_end) return;
+
+  // Edge functions E(X, Y) = A X + B Y + C >= bias, one per edge, bias from the tie rule: a
+  // pixel centre exactly on an edge belongs to the triangle whose edge has A > 0, or A == 0 and
+  // B > 0, so exactly one of two triangles sharing the edge draws it. Per row j (Y = 256 j) an
+  // edge with A > 0 bounds the column from below, A < 0 from above; A == 0 bounds the rows.
+  FloorStepper lower[2], upper[2];
+  int n_lower = 0, n_upper = 0;
+  const ScreenVertex* vs[3] = {&v0, &v1, &v2};
+  for (int e = 0; e < 3; ++e) {
+    const ScreenVertex& a = *vs[e];
+    const ScreenVertex& b = *vs[(e + 1) % 3];
+    const std::int64_t A = a.y - b.y, B = b.x - a.x, C = -A * a.x - B * a.y;
+    const std::int64_t bias = (A > 0 || (A == 0 && B > 0)) ? 0 : 1;
+    const std::int64_t ks = B * kSubpixel;  // K_j = ks * j + C
+    if (A > 0) {  // column >= ceil((bias - K) / (256 A))
+      const std::int64_t d = A * kSubpixel;
+      lower[n_lower++].init(bias - (ks * row_begin + C) + d - 1, -ks, d);
+    } else if (A < 0) {  // column <= floor((K - bias) / (-256 A))
+      upper[n_upper++].init(ks * row_begin + C - bias, ks, -A * kSubpixel);
+    } else if (ks > 0) {  // ks * j + C >= bias  <=>  j >= ceil((bias - C) / ks)
+      row_begin = std::max(row_begin, -floor_div(C - bias, ks));
+    } else {  // ks < 0: j <= floor((C - bias) / -ks)
+      row_end = std::min(row_end, floor_div(C - bias, -ks));
+    }
+  }
+  if (row_begin > row_end) return;
+  // A horizontal edge may have moved row_begin: restart the steppers there.
+  if (n_lower + n_upper < 3) {
+    n_lower = n_upper = 0;
+    for (int e = 0; e < 3; ++e) {
+      const ScreenVertex& a = *vs[e];
+      const ScreenVertex& b = *vs[(e + 1) % 3];
+      const std::int64_t A = a.y - b.y, B = b.x - a.x, C = -A * a.x - B * a.y;
+      const std::int64_t bias = (A > 0 || (A == 0 && B > 0)) ? 0 : 1;
+      const std::int64_t ks = B * kSubpixel;
+      if (A > 0) lower[n_lower++].init(bias - (ks * row_begin + C) + A * kSubpixel - 1, -ks, A * kSubpixel);
+      if (A < 0) upper[n_upper++].init(ks * row_begin + C - bias, ks, -A * kSubpixel);
+    }
+  }
+
+  // 1/z is affine in image coordinates; its plane from the snapped vertex positions.
+  const double ax = static_cast<double>(v1.x - v0.x), ay = static_cast<double>(v1.y - v0.y);
+  const double bx = static_cast<double>(v2.x - v0.x), by = static_cast<double>(v2.y - v0.y);
+  const double dz1 = v1.inv_z - v0.inv_z, dz2 = v2.inv_z - v0.inv_z;
+  const double inv_area = 1.0 / static_cast<double>(area);
+  const double gx = (dz1 * by - dz2 * ay) * inv_area * kSubpixel;  // d(1/z)/du per pixel
+  const double gy = (dz2 * ax - dz1 * bx) * inv_area * kSubpixel;  // d(1/z)/dv per pixel
+  const double g0 =
+      v0.inv_z - gx * (static_cast<double>(v0.x) / kSubpixel) - gy * (static_cast<double>(v0.y) / kSubpixel);
+  const float gx_f = static_cast<float>(gx);
+  if (n_lower == 1 && n_upper == 1) {
+    draw_rows<kColour, kIds, 1, 1>(lower, upper, row_begin, row_end, col_begin, col_end, g0, gy, gx_f, t);
+  } else if (n_lower == 2) {
+    draw_rows<kColour, kIds, 2, 1>(lower, upper, row_begin, row_end, col_begin, col_end, g0, gy, gx_f, t);
+  } else {
+    draw_rows<kColour, kIds, 1, 2>(lower, upper, row_begin, row_end, col_begin, col_end, g0, gy, gx_f, t);
   }
 }
 
@@ -231,23 +265,28 @@ void validate_camera(const CameraModel& c, const char* name) {
 void validate_scene(const SceneView& s) {
   for (std::size_t i = 0; i < s.primitives.size(); ++i) {
     const Primitive& p = s.primitives[i];
-    const std::string f = "scene.primitives[" + std::to_string(i) + "]";
-    if (!finite(p.world_from_local)) fail(f + ".world_from_local", "not finite");
+    const auto f = [i](const char* field) { return "scene.primitives[" + std::to_string(i) + "]." + field; };
+    if (!finite(p.world_from_local)) fail(f("world_from_local"), "not finite");
+    const auto size = [&](const char* field, double v) {
+      if (!(std::isfinite(v) && v >= 0)) check_non_negative(f(field), v);  // builds the message only on failure
+    };
     switch (p.shape) {
       case Primitive::Shape::Box:
-        for (int k = 0; k < 3; ++k) check_non_negative(f + ".half_extents[" + std::to_string(k) + "]", p.half_extents[k]);
+        size("half_extents[0]", p.half_extents.x());
+        size("half_extents[1]", p.half_extents.y());
+        size("half_extents[2]", p.half_extents.z());
         break;
       case Primitive::Shape::Cylinder:
       case Primitive::Shape::Capsule:
-        check_non_negative(f + ".length", p.length);
+        size("length", p.length);
         [[fallthrough]];
       case Primitive::Shape::Sphere:
-        check_non_negative(f + ".radius", p.radius);
+        size("radius", p.radius);
         break;
       default:
-        fail(f + ".shape", "unknown shape " + std::to_string(static_cast<int>(p.shape)));
+        fail(f("shape"), "unknown shape " + std::to_string(static_cast<int>(p.shape)));
     }
-    if (!p.rgb.allFinite()) fail(f + ".rgb", "not finite");
+    if (!p.rgb.allFinite()) fail(f("rgb"), "not finite");
   }
   for (std::size_t i = 0; i < s.lights.size(); ++i) {
     const std::string f = "scene.lights[" + std::to_string(i) + "]";
@@ -259,11 +298,25 @@ void validate_scene(const SceneView& s) {
   if (!s.background_rgb.allFinite()) fail("scene.background_rgb", "not finite");
 }
 
-Rasterizer::Rasterizer(const TessellationOptions& tessellation) : templates_(tessellation) {}
+Rasterizer::Rasterizer(const TessellationOptions& tessellation) {
+  // Coarser levels of detail for small or distant curved primitives, then the requested one.
+  for (int segments : {8, 12, 16}) {
+    if (segments >= tessellation.segments) break;
+    TessellationOptions coarse = tessellation;
+    coarse.segments = segments;
+    coarse.sphere_rings = std::max(2, tessellation.sphere_rings * segments / tessellation.segments);
+    levels_.emplace_back(coarse);
+  }
+  levels_.emplace_back(tessellation);
+}
 
 RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam, const RenderOptions& options) {
   validate_camera(cam);
   validate_scene(scene);
+  if (!(std::isfinite(options.light_scale) && std::isfinite(options.ambient_scale)))
+    fail("render_options.light_scale/ambient_scale", "not finite");
+  if (!(std::isfinite(options.lod_pixels_per_segment) && options.lod_pixels_per_segment >= 0))
+    fail("render_options.lod_pixels_per_segment", "must be >= 0");
   stats_ = {};
   const int w = cam.width, h = cam.height;
   const float far_inv = static_cast<float>(1.0 / cam.far_m);
@@ -294,6 +347,7 @@ RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam
   const std::array<Plane, 4> guard = side_planes(static_cast<float>(kGuardBandPx));
   const Plane near_plane{{0, 0, 1}, static_cast<float>(-cam.near_m)};
   const Plane far_plane{{0, 0, -1}, static_cast<float>(cam.far_m)};
+  constexpr unsigned kNear = 1u, kGuard = 0xfu << 6;  // outcode bits that force clipping
 
   Target target{w, h, inverse_depth_.data(), options.colour ? &out.colour : nullptr,
                 options.body_ids ? &out.body_id : nullptr, {0, 0, 0}, -1};
@@ -302,8 +356,19 @@ RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam
 
   const auto project = [&](const Eigen::Vector3f& p) {
     const double iz = 1.0 / static_cast<double>(p.z());
-    const double u = cam.fx * p.x() * iz + cam.cx, v = cam.fy * p.y() * iz + cam.cy;
-    return ScreenVertex{std::llround(u * kSubpixel), std::llround(v * kSubpixel), iz};
+    const double u = (cam.fx * p.x() * iz + cam.cx) * kSubpixel, v = (cam.fy * p.y() * iz + cam.cy) * kSubpixel;
+    // Round half away from zero; |u|, |v| are bounded by the guard band.
+    return ScreenVertex{static_cast<std::int64_t>(u + (u >= 0 ? 0.5 : -0.5)),
+                        static_cast<std::int64_t>(v + (v >= 0 ? 0.5 : -0.5)), iz};
+  };
+  const auto shade = [&](const Eigen::Vector3f& p0, const Eigen::Vector3f& p1, const Eigen::Vector3f& p2,
+                         const Eigen::Vector3f& rgb) {
+    const Eigen::Vector3f n = (p1 - p0).cross(p2 - p0).normalized();
+    float intensity = scene.ambient * options.ambient_scale;
+    for (const auto& [dir, strength] : lights) intensity += strength * std::max(0.f, -n.dot(dir));
+    const Eigen::Vector3f c = rgb * intensity;
+    return std::array<std::uint8_t, 3>{encode(c.z(), options.srgb), encode(c.y(), options.srgb),
+                                       encode(c.x(), options.srgb)};
   };
 
   for (const Primitive& prim : scene.primitives) {
@@ -315,55 +380,69 @@ RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam
     for (const Plane& p : view) outside = outside || p.eval(centre) < -radius * p.n.norm();
     if (outside) continue;
 
-    const auto& triangles = templates_.vertices(prim, local_);
+    // Level of detail: enough segments for about one per lod_pixels_per_segment of the projected
+    // circumference (deterministic: a function of the geometry only).
+    const ShapeTemplates* level = &levels_.back();
+    if (prim.shape != Primitive::Shape::Box && options.lod_pixels_per_segment > 0) {
+      const double nearest = std::max(cam.near_m, static_cast<double>(centre.z()) - radius);
+      const double circumference_px = 2 * std::numbers::pi * std::max(cam.fx, cam.fy) * prim.radius / nearest;
+      for (const ShapeTemplates& l : levels_) {
+        level = &l;
+        if (l.options().segments * options.lod_pixels_per_segment >= circumference_px) break;
+      }
+    }
+    const auto& triangles = level->vertices(prim, local_);
     const Eigen::Matrix3f rot = camera_from_local.linear().cast<float>();
-    camera_.resize(local_.size());
-    for (std::size_t i = 0; i < local_.size(); ++i) camera_[i] = rot * local_[i] + centre;
+    const std::size_t nv = local_.size();
+    camera_.resize(nv);
+    codes_.resize(nv);
+    screen_.resize(nv);
+    for (std::size_t i = 0; i < nv; ++i) {
+      const Eigen::Vector3f p = rot * local_[i] + centre;
+      camera_[i] = p;
+      // Outcode: bit k set when the vertex is outside plane k (near, far, 4 view sides, 4 guard sides).
+      unsigned code = 0;
+      if (near_plane.eval(p) < 0) code |= kNear;
+      if (far_plane.eval(p) < 0) code |= 2u;
+      for (int k = 0; k < 4; ++k) {
+        if (view[k].eval(p) < 0) code |= 4u << k;
+        if (guard[k].eval(p) < 0) code |= 64u << k;
+      }
+      codes_[i] = code;
+      if (!(code & (kNear | kGuard))) screen_[i] = project(p);
+    }
     stats_.triangles_in += static_cast<std::int64_t>(triangles.size());
     target.body_id = prim.body_id;
 
     for (const auto& tri : triangles) {
+      const unsigned c0 = codes_[tri[0]], c1 = codes_[tri[1]], c2 = codes_[tri[2]];
+      if (c0 & c1 & c2) continue;  // entirely outside one plane
+      if (!((c0 | c1 | c2) & (kNear | kGuard))) {
+        // Fast path: all three vertices projected. Front faces wind clockwise on the y-down
+        // image (negative signed area); the test is exact on the snapped positions.
+        const ScreenVertex& s0 = screen_[tri[0]];
+        const ScreenVertex& s1 = screen_[tri[1]];
+        const ScreenVertex& s2 = screen_[tri[2]];
+        if ((s1.x - s0.x) * (s2.y - s0.y) - (s1.y - s0.y) * (s2.x - s0.x) >= 0) continue;
+        ++stats_.triangles_drawn;
+        if (options.colour) target.bgr = shade(camera_[tri[0]], camera_[tri[1]], camera_[tri[2]], prim.rgb);
+        draw(s0, s2, s1, target);
+        continue;
+      }
+      // Slow path: back-face test in 3D (the camera sits at the origin), then clip.
       const Eigen::Vector3f& p0 = camera_[tri[0]];
       const Eigen::Vector3f& p1 = camera_[tri[1]];
       const Eigen::Vector3f& p2 = camera_[tri[2]];
-      const Eigen::Vector3f normal = (p1 - p0).cross(p2 - p0);
-      if (normal.dot(p0) >= 0) continue;  // back face (or edge-on): the camera sits at the origin
-
-      // Outcodes: bit k set when a vertex is outside plane k (near, far, 4 view sides, 4 guard sides).
-      unsigned codes[3];
-      const Eigen::Vector3f* ps[3] = {&p0, &p1, &p2};
-      for (int v = 0; v < 3; ++v) {
-        unsigned code = 0;
-        if (near_plane.eval(*ps[v]) < 0) code |= 1u;
-        if (far_plane.eval(*ps[v]) < 0) code |= 2u;
-        for (int k = 0; k < 4; ++k) {
-          if (view[k].eval(*ps[v]) < 0) code |= 4u << k;
-          if (guard[k].eval(*ps[v]) < 0) code |= 64u << k;
-        }
-        codes[v] = code;
-      }
-      if (codes[0] & codes[1] & codes[2]) continue;  // entirely outside one plane
+      if ((p1 - p0).cross(p2 - p0).dot(p0) >= 0) continue;
       ++stats_.triangles_drawn;
-
-      if (options.colour) {
-        const Eigen::Vector3f n = normal.normalized();
-        float intensity = scene.ambient * options.ambient_scale;
-        for (const auto& [dir, strength] : lights) intensity += strength * std::max(0.f, -n.dot(dir));
-        const Eigen::Vector3f c = prim.rgb * intensity;
-        target.bgr = {encode(c.z(), options.srgb), encode(c.y(), options.srgb), encode(c.x(), options.srgb)};
-      }
-
-      const unsigned any = codes[0] | codes[1] | codes[2];
-      if ((any & (1u | (0xfu << 6))) == 0) {  // in front of the near plane and inside the guard band
-        draw(project(p0), project(p1), project(p2), target);
-        continue;
-      }
+      if (options.colour) target.bgr = shade(p0, p1, p2, prim.rgb);
+      const unsigned any = c0 | c1 | c2;
       Eigen::Vector3f poly_a[12], poly_b[12];
       poly_a[0] = p0, poly_a[1] = p1, poly_a[2] = p2;
       int n = 3;
       Eigen::Vector3f* cur = poly_a;
       Eigen::Vector3f* nxt = poly_b;
-      if (any & 1u) {
+      if (any & kNear) {
         n = clip_polygon(cur, n, near_plane, nxt);
         std::swap(cur, nxt);
       }

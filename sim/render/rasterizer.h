@@ -16,6 +16,7 @@
 // freshly allocated and owned by the caller.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -32,6 +33,9 @@ struct RenderOptions {
   bool srgb = true;       // encode the linear shaded colour as sRGB (what a camera delivers); else linear * 255
   float light_scale = 1;    // multiplies every Light::intensity (per-frame lighting jitter)
   float ambient_scale = 1;  // multiplies SceneView::ambient
+  // Level of detail for curved shapes: about one ring segment per this many pixels of projected
+  // circumference, between 8 segments and TessellationOptions::segments. 0 = always the finest.
+  double lod_pixels_per_segment = 6;
 };
 
 struct RenderedImages {
@@ -45,6 +49,13 @@ struct RenderStats {
   std::int64_t triangles_drawn = 0;  // triangles that reached the rasteriser (front-facing, in view)
 };
 
+namespace raster_detail {
+struct ScreenVertex {
+  std::int64_t x, y;  // image position in 1/256 pixel
+  double inv_z;
+};
+}  // namespace raster_detail
+
 class Rasterizer {
  public:
   explicit Rasterizer(const TessellationOptions& tessellation = {});
@@ -54,14 +65,17 @@ class Rasterizer {
   RenderedImages render(const SceneView& scene, const CameraModel& camera, const RenderOptions& options = {});
 
   const RenderStats& last_stats() const { return stats_; }
-  const ShapeTemplates& templates() const { return templates_; }
+  // The finest tessellation (TessellationOptions as given).
+  const ShapeTemplates& templates() const { return levels_.back(); }
 
  private:
-  ShapeTemplates templates_;
+  std::vector<ShapeTemplates> levels_;      // coarse to fine; the last is the options as given
   RenderStats stats_;
   std::vector<float> inverse_depth_;        // z-buffer of 1/z, row-major
   std::vector<Eigen::Vector3f> local_;      // scratch: one primitive's local vertices
   std::vector<Eigen::Vector3f> camera_;     // scratch: the same in the camera frame
+  std::vector<unsigned> codes_;             // scratch: per-vertex clip outcodes
+  std::vector<raster_detail::ScreenVertex> screen_;  // scratch: per-vertex projection (when in front)
 };
 
 // Checks the scene and camera as render() does (throws std::invalid_argument).

@@ -7,12 +7,16 @@
 
 #include "sim/render/counter_rng.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace grounded::sim {
 namespace {
 
 // Stream ids: each noise source draws from its own stream of the seed.
 constexpr std::uint64_t kStreamLighting = 1, kStreamColourRows = 2, kStreamColourTable = 3, kStreamDepth = 4,
-                        kStreamDropout = 5;
+                        kStreamDropout = 5, kStreamDepthRows = 6;
 constexpr std::size_t kTableSize = 1 << 16;
 
 void check(bool ok, const std::string& field, const std::string& what) {
@@ -35,10 +39,13 @@ ColourNoise::ColourNoise(const ColourNoiseOptions& o, std::uint64_t seed) : seed
   check(o.pixel_sigma <= 30, "colour_noise.pixel_sigma", "must be <= 30 levels");
   enabled_ = o.pixel_sigma > 0;
   if (!enabled_) return;
-  table_.resize(kTableSize);
+  plus_.resize(kTableSize);
+  minus_.resize(kTableSize);
   for (std::size_t i = 0; i < kTableSize; ++i) {
-    const double v = o.pixel_sigma * approx_normal(stream_key(seed, kStreamColourTable, i));
-    table_[i] = static_cast<std::int8_t>(std::clamp<long>(std::lround(v), -127, 127));
+    const long v = std::clamp<long>(std::lround(o.pixel_sigma * approx_normal(stream_key(seed, kStreamColourTable, i))),
+                                    -127, 127);
+    plus_[i] = static_cast<std::uint8_t>(std::max(0L, v));
+    minus_[i] = static_cast<std::uint8_t>(std::max(0L, -v));
   }
 }
 
@@ -49,9 +56,23 @@ void ColourNoise::apply(cv::Mat& bgr, std::uint64_t frame) const {
   check(static_cast<std::size_t>(n) < kTableSize / 2, "colour image", "too wide for the noise table");
   for (int r = 0; r < bgr.rows; ++r) {
     const std::uint64_t bits = stream_key(seed_, kStreamColourRows, frame * 65536u + static_cast<std::uint64_t>(r));
-    const std::int8_t* noise = table_.data() + bits % (kTableSize - static_cast<std::size_t>(n));
+    const std::size_t offset = bits % (kTableSize - static_cast<std::size_t>(n));
+    const std::uint8_t* plus = plus_.data() + offset;
+    const std::uint8_t* minus = minus_.data() + offset;
     std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
-    for (int i = 0; i < n; ++i) p[i] = static_cast<std::uint8_t>(std::clamp(p[i] + noise[i], 0, 255));
+    int i = 0;
+#if defined(__SSE2__)
+    for (; i + 16 <= n; i += 16) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
+      const __m128i up = _mm_adds_epu8(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(plus + i)));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i),
+                       _mm_subs_epu8(up, _mm_loadu_si128(reinterpret_cast<const __m128i*>(minus + i))));
+    }
+#endif
+    for (; i < n; ++i) {
+      const int up = std::min(255, p[i] + plus[i]);
+      p[i] = static_cast<std::uint8_t>(std::max(0, up - minus[i]));
+    }
   }
 }
 
@@ -93,32 +114,48 @@ cv::Mat depth_edges(const cv::Mat& clean, const DepthNoiseOptions& o) {
   return edges;
 }
 
-void apply_depth_noise(const cv::Mat& clean, cv::Mat& depth, const DepthNoiseOptions& o, std::uint64_t seed,
-                       std::uint64_t frame) {
-  check(depth.type() == CV_32F, "depth image", "must be CV_32F");
-  check(clean.size() == depth.size(), "clean depth image", "must have the size of the depth image");
+DepthNoise::DepthNoise(const DepthNoiseOptions& o, std::uint64_t seed) : options_(o), seed_(seed) {
   check(std::isfinite(o.sigma_m) && o.sigma_m >= 0, "depth_noise.sigma_m", "must be >= 0");
   check(std::isfinite(o.max_abs_m) && o.max_abs_m >= 0, "depth_noise.max_abs_m", "must be >= 0");
   check(o.edge_dropout >= 0 && o.edge_dropout <= 1, "depth_noise.edge_dropout", "must be in [0, 1]");
-  const cv::Mat edges = depth_edges(clean, o);
+  check(o.edge_width_px >= 1 && o.edge_width_px <= 16, "depth_noise.edge_width_px", "must be in 1..16");
+  check(std::isfinite(o.edge_jump_m) && o.edge_jump_m > 0, "depth_noise.edge_jump_m", "must be > 0");
+  table_.resize(kTableSize);
+  for (std::size_t i = 0; i < kTableSize; ++i)
+    table_[i] = static_cast<float>(
+        std::clamp(o.sigma_m * approx_normal(stream_key(seed, kStreamDepth, i)), -o.max_abs_m, o.max_abs_m));
+}
+
+void DepthNoise::apply(const cv::Mat& clean, cv::Mat& depth, std::uint64_t frame) const {
+  check(depth.type() == CV_32F, "depth image", "must be CV_32F");
+  check(clean.size() == depth.size(), "clean depth image", "must have the size of the depth image");
   const int h = depth.rows, w = depth.cols;
+  check(static_cast<std::size_t>(w) < kTableSize / 2, "depth image", "too wide for the noise table");
+  const cv::Mat edges = depth_edges(clean, options_);
   const std::uint64_t frame_base = frame * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
-  const std::uint64_t dropout_stream = stream_base(seed, kStreamDropout), noise_stream = stream_base(seed, kStreamDepth);
+  const std::uint64_t dropout_stream = stream_base(seed_, kStreamDropout);
   for (int r = 0; r < h; ++r) {
     float* d = depth.ptr<float>(r);
     const std::uint8_t* e = edges.ptr<std::uint8_t>(r);
+    const std::uint64_t bits = stream_key(seed_, kStreamDepthRows, frame * 65536u + static_cast<std::uint64_t>(r));
+    const float* noise = table_.data() + bits % (kTableSize - static_cast<std::size_t>(w));
     for (int c = 0; c < w; ++c) {
       if (d[c] == 0) continue;  // nothing to measure: stays missing
-      const std::uint64_t pixel = frame_base + static_cast<std::uint64_t>(r) * w + c;
-      if (e[c] && unit_double(mix64(dropout_stream ^ pixel)) < o.edge_dropout) {
-        d[c] = 0;
-        continue;
+      if (e[c]) {
+        const std::uint64_t pixel = frame_base + static_cast<std::uint64_t>(r) * w + c;
+        if (unit_double(mix64(dropout_stream ^ pixel)) < options_.edge_dropout) {
+          d[c] = 0;
+          continue;
+        }
       }
-      const double n = std::clamp(o.sigma_m * approx_normal(mix64(noise_stream ^ pixel)), -o.max_abs_m,
-                                  o.max_abs_m);
-      d[c] = std::max(1e-4f, d[c] + static_cast<float>(n));
+      d[c] = std::max(1e-4f, d[c] + noise[c]);
     }
   }
+}
+
+void apply_depth_noise(const cv::Mat& clean, cv::Mat& depth, const DepthNoiseOptions& options, std::uint64_t seed,
+                       std::uint64_t frame) {
+  DepthNoise(options, seed).apply(clean, depth, frame);
 }
 
 }  // namespace grounded::sim

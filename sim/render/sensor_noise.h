@@ -5,9 +5,10 @@
 // "accurate to +-1-2 cm"): additive depth noise clamped to +-max_abs_m, and missing returns (0) at
 // silhouette edges, where a time-of-flight pixel mixes a near and a far surface.
 //
-// Randomness: counter-based (counter_rng.h), keyed by (seed, frame_index, pixel), so a frame's
-// noise does not depend on which frames were drawn before it or in what order. Same image +
-// options + seed + frame index = bit-identical output. Stateless apart from the pixel-noise table.
+// Randomness: counter-based (counter_rng.h), keyed by (seed, frame_index, row or pixel), so a
+// frame's noise does not depend on which frames were drawn before it or in what order. Same
+// image + options + seed + frame index = bit-identical output. The objects hold only immutable
+// noise tables: apply() is const and thread-safe.
 #pragma once
 
 #include <cstdint>
@@ -47,14 +48,31 @@ class ColourNoise {
   // 64 Ki precomputed noise values (from `seed`); each row of each frame reads the table from a
   // random offset. Much cheaper than one random draw per channel, and a frame's rows still get
   // independent-looking noise.
-  std::vector<std::int8_t> table_;
+  // Stored as the positive and negative parts of each value, so that applying it is two
+  // saturating byte operations (the same result as clamp(p + n, 0, 255)).
+  std::vector<std::uint8_t> plus_, minus_;
   std::uint64_t seed_;
   bool enabled_;
 };
 
-// Applies the depth model in place to a CV_32F depth image in metres (0 = missing).
-// `clean` must be the noise-free depth (edges are found on it). Throws std::invalid_argument for
-// wrong types, mismatched sizes or bad options.
+// The depth model. Throws std::invalid_argument for bad options.
+class DepthNoise {
+ public:
+  DepthNoise(const DepthNoiseOptions& options, std::uint64_t seed);
+  // Applies the model in place to a CV_32F depth image in metres (0 = missing). `clean` must be
+  // the noise-free depth (edges are found on it). Throws std::invalid_argument for wrong types or
+  // mismatched sizes.
+  void apply(const cv::Mat& clean, cv::Mat& depth, std::uint64_t frame_index) const;
+
+ private:
+  // 64 Ki precomputed noise values (metres, clamped), read per row from a random offset as in
+  // ColourNoise; the edge dropout draws one counter-based random number per edge pixel.
+  std::vector<float> table_;
+  DepthNoiseOptions options_;
+  std::uint64_t seed_;
+};
+
+// One-off form of DepthNoise(options, seed).apply(clean, depth, frame_index).
 void apply_depth_noise(const cv::Mat& clean, cv::Mat& depth, const DepthNoiseOptions& options, std::uint64_t seed,
                        std::uint64_t frame_index);
 

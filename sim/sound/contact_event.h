@@ -10,11 +10,15 @@
 namespace grounded::sim {
 
 // Modal parameters of one material (van den Doel et al. 2001), read from the materials file.
-//   f0_hz   lowest mode frequency for a body of reference size 0.1 m (scaled by 0.1 / size)
-//   damping decay rate of the lowest mode in 1/s (amplitude ~ exp(-damping * t)); higher modes
-//           decay faster. Metal ~ 2-10, plastic ~ 30-80, wicker/cloth ~ 150-400.
+//   f0_hz   lowest mode frequency of a body of reference size 0.1 m; a body of size s has its
+//           lowest mode at f0_hz * 0.1 / s (larger bodies ring lower)
+//   damping decay rate in 1/s (amplitude ~ exp(-damping * t)) of a mode at f0_hz, i.e. of the
+//           lowest mode of a reference-size body; a mode at f decays at damping * f / f0_hz
+//           (constant loss factor eta = damping / (pi f0_hz)), so higher modes die sooner.
+//           Metal ~ 10-20, ceramic ~ 50, plastic ~ 100, wicker ~ 400, foam/rubber ~ 750-950.
 //   gain    loudness scale (dimensionless, ~0.1-1)
-//   modes   number of modes to synthesise (1..64)
+//   modes   number of modes to synthesise (0 = silent .. 64)
+// sim/sound/material_presets.h has values for the thesis's materials.
 struct SoundMaterial {
   double f0_hz;
   double damping;

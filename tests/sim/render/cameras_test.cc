@@ -50,11 +50,27 @@ TEST(ZCam, NoiseFreeDepthIsRegisteredAtHalfResolution) {
   EXPECT_NEAR(f.depth.at<float>(120, 160), 1.5f, 1e-5f);
   EXPECT_NEAR(f.depth.at<float>(10, 10), 3.0f, 1e-5f);
   // The box's front face spans 525 * 0.4 / 1.5 = 140 colour pixels, 70 depth pixels.
+  // Depth pixel (u, v) sees the ray of colour pixel (2u, 2v).
   const CameraModel d = cam.depth_camera(Eigen::Isometry3d::Identity());
   EXPECT_DOUBLE_EQ(d.fx, 262.5);
-  EXPECT_DOUBLE_EQ(d.cx, 159.5);
+  EXPECT_DOUBLE_EQ(d.cx, 159.75);
+  EXPECT_DOUBLE_EQ(d.cy, 119.75);
   const int near_px = cv::countNonZero(f.depth < 2.0f);
   EXPECT_NEAR(near_px, 70 * 70, 2 * 70 + 1);
+}
+
+TEST(ZCam, OtherDepthSizesUseASecondPassWithScaledIntrinsics) {
+  ZCamOptions o = zcam_options(false, 0);
+  o.depth_width = 200;
+  o.depth_height = 150;
+  ZCam cam(o);
+  const CameraModel d = cam.depth_camera(Eigen::Isometry3d::Identity());
+  EXPECT_DOUBLE_EQ(d.fx, 525 * 200 / 640.0);
+  EXPECT_DOUBLE_EQ(d.cx, 99.5);  // the image centre stays the centre
+  const RgbdFrame f = cam.capture(box_scene(), 0);
+  ASSERT_EQ(f.depth.size(), cv::Size(200, 150));
+  EXPECT_NEAR(f.depth.at<float>(75, 100), 1.5f, 1e-5f);
+  EXPECT_NEAR(f.depth.at<float>(3, 3), 3.0f, 1e-5f);
 }
 
 TEST(ZCam, DepthNoiseIsWithinTwoCentimetresAndZeroMean) {
