@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/world/materials.h"
+#include "sim/world/yaml_fields.h"
 
 namespace grounded::sim {
 namespace {
@@ -16,19 +17,6 @@ YAML::Node load_yaml(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument("object file '" + path + "': " + e.what());
   }
-}
-
-double number(const YAML::Node& n, const std::string& where, const char* key) {
-  if (!n[key]) throw std::invalid_argument(where + ": missing field '" + key + "'");
-  double v = 0;
-  try {
-    v = n[key].as<double>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument(where + ": field '" + key + "' is not a number");
-  }
-  if (!std::isfinite(v) || v <= 0)
-    throw std::invalid_argument(where + ": field '" + key + "' must be positive, got " + std::to_string(v));
-  return v;
 }
 
 // A size: one number (diameter / cube side) or a list of `dims` numbers.
@@ -112,10 +100,10 @@ std::vector<LabelledObject> load_object_set(const std::string& path) {
       const int dims = s.profile == Profile::Round ? 1 : 2;
       s.top = sizes(n, w, "top", dims).head<2>();
       s.bottom = sizes(n, w, "bottom", dims).head<2>();
-      s.height = number(n, w, "height");
-      s.wall = number(n, w, "wall");
-      s.base = number(n, w, "base");
-      s.mass = number(n, w, "mass");
+      s.height = yaml_positive(n, w, "height");
+      s.wall = yaml_positive(n, w, "wall");
+      s.base = yaml_positive(n, w, "base");
+      s.mass = yaml_positive(n, w, "mass");
       s.material = text(n, w, "material");
       s.rgb = colour(n, w);
       if (n["open_top"]) s.open_top = n["open_top"].as<bool>();
@@ -154,7 +142,7 @@ std::vector<BlockSpec> load_blocks(const std::string& path) {
     } else {
       throw std::invalid_argument(w + ": field 'shape' must be 'box' or 'sphere', got '" + shape + "'");
     }
-    b.mass = number(n, w, "mass");
+    b.mass = yaml_positive(n, w, "mass");
     b.material = text(n, w, "material");
     b.rgb = colour(n, w);
     out.push_back(b);

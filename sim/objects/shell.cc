@@ -4,9 +4,7 @@
 #include <numbers>
 
 namespace grounded::sim {
-namespace {
-
-Primitive box(const Eigen::Vector3d& half, const Eigen::Isometry3d& pose, const Eigen::Vector3f& rgb) {
+Primitive make_box(const Eigen::Vector3d& half, const Eigen::Isometry3d& pose, const Eigen::Vector3f& rgb) {
   Primitive p;
   p.shape = Primitive::Shape::Box;
   p.half_extents = half;
@@ -14,6 +12,8 @@ Primitive box(const Eigen::Vector3d& half, const Eigen::Isometry3d& pose, const 
   p.rgb = rgb;
   return p;
 }
+
+namespace {
 
 // One wall slab whose mid-surface runs from radius r0 at z0 to radius r1 at z1 along direction
 // theta (about z); `width` is its extent along the rim.
@@ -26,7 +26,7 @@ Primitive wall(double theta, double r0, double r1, double z0, double z1, double 
   pose.translate(Eigen::Vector3d(rm * std::cos(theta), rm * std::sin(theta), 0.5 * (z0 + z1)));
   pose.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
   pose.rotate(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()));
-  return box(Eigen::Vector3d(0.5 * t, 0.5 * width, 0.5 * slant), pose, rgb);
+  return make_box(Eigen::Vector3d(0.5 * t, 0.5 * width, 0.5 * slant), pose, rgb);
 }
 
 }  // namespace
@@ -45,7 +45,7 @@ std::vector<Primitive> build_shell(const ObjectSpec& s) {
     disc.rgb = s.rgb;
     parts.push_back(disc);
     const double side = rb * std::numbers::sqrt2 * 0.98;
-    parts.push_back(box(Eigen::Vector3d(0.5 * side, 0.5 * side, 0.5 * b), base_pose, s.rgb));
+    parts.push_back(make_box(Eigen::Vector3d(0.5 * side, 0.5 * side, 0.5 * b), base_pose, s.rgb));
     const int n = s.wall_segments;
     const double r0 = rb - 0.5 * t, r1 = rt - 0.5 * t;
     const double width = 2 * std::max(r0, r1) * std::tan(std::numbers::pi / n) + t;
@@ -59,7 +59,7 @@ std::vector<Primitive> build_shell(const ObjectSpec& s) {
     }
   } else {
     const Eigen::Vector2d hb = 0.5 * s.bottom, ht = 0.5 * s.top;
-    parts.push_back(box(Eigen::Vector3d(hb.x(), hb.y(), 0.5 * b), base_pose, s.rgb));
+    parts.push_back(make_box(Eigen::Vector3d(hb.x(), hb.y(), 0.5 * b), base_pose, s.rgb));
     // Walls facing +-x span the full y extent (and +-y walls the full x extent) so corners overlap.
     for (int axis = 0; axis < 2; ++axis) {
       const int other = 1 - axis;
@@ -71,7 +71,7 @@ std::vector<Primitive> build_shell(const ObjectSpec& s) {
       }
     }
     if (!s.open_top)
-      parts.push_back(box(Eigen::Vector3d(ht.x(), ht.y(), 0.5 * b),
+      parts.push_back(make_box(Eigen::Vector3d(ht.x(), ht.y(), 0.5 * b),
                           Eigen::Translation3d(0, 0, h - 0.5 * b) * Eigen::Isometry3d::Identity(), s.rgb));
   }
   return parts;

@@ -24,6 +24,9 @@ std::vector<Primitive> build_shell(const ObjectSpec& spec);
 // object's centre, z up): identity upright; flipped = turned over about x and lifted by height.
 Eigen::Isometry3d rest_from_construction(const ObjectSpec& spec);
 
+// A box primitive (half extents, pose, colour); the building block of shells and robot links.
+Primitive make_box(const Eigen::Vector3d& half, const Eigen::Isometry3d& pose, const Eigen::Vector3f& rgb);
+
 // A block's single primitive, centred on its origin.
 Primitive build_block(const BlockSpec& spec);
 

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sim/objects/shell.h"
 #include "sim/render/demo_scene.h"
 #include "sim/world/world.h"
 
@@ -26,15 +27,6 @@ constexpr double kGraspOffset = 0.12;  // grasp point out along palm z
 constexpr int kStallTicks = 10, kAssistTicks = 25;
 // kg m^2 per link: about (motor rotor inertia) x (gear ratio)^2 for the WAM's cable drives.
 constexpr double kArmature[7] = {0.10, 0.10, 0.05, 0.05, 0.01, 0.01, 0.005};
-
-Primitive box_part(const Eigen::Vector3d& half, const Eigen::Isometry3d& pose, const Eigen::Vector3f& rgb) {
-  Primitive p;
-  p.shape = Primitive::Shape::Box;
-  p.half_extents = half;
-  p.world_from_local = pose;
-  p.rgb = rgb;
-  return p;
-}
 
 Primitive round_part(Primitive::Shape shape, double radius, double length, const Eigen::Isometry3d& pose,
                      const Eigen::Vector3f& rgb) {
@@ -68,7 +60,7 @@ std::vector<Primitive> link_parts(int i) {
     case 5: return {round_part(Primitive::Shape::Sphere, 0.04, 0, at(0, 0, 0), kLinkColour)};
     case 6: return {round_part(Primitive::Shape::Cylinder, 0.04, 0.05, at(0, 0, 0.03), kLinkColour)};
     default:  // link 7 with the palm of the hand
-      return {box_part(Eigen::Vector3d(kPalmHalf, kPalmHalf, 0.5 * kPalmHeight), at(0, 0, 0.5 * kPalmHeight),
+      return {make_box(Eigen::Vector3d(kPalmHalf, kPalmHalf, 0.5 * kPalmHeight), at(0, 0, 0.5 * kPalmHeight),
                        kHandColour)};
   }
 }
@@ -282,10 +274,10 @@ Robot::Robot(World& world) : world_(world) {
     build_arm(i, Eigen::Isometry3d(Eigen::Translation3d(0.0, y, 0.40)));
   }
   const Eigen::Vector3f torso{0.30f, 0.32f, 0.36f};
-  static_visuals_.push_back(box_part(Eigen::Vector3d(0.10, 0.16, 0.55), at(-0.18, 0, -0.10), torso));
-  static_visuals_.push_back(box_part(Eigen::Vector3d(0.07, 0.09, 0.08), at(-0.12, 0, 0.68), torso));
+  static_visuals_.push_back(make_box(Eigen::Vector3d(0.10, 0.16, 0.55), at(-0.18, 0, -0.10), torso));
+  static_visuals_.push_back(make_box(Eigen::Vector3d(0.07, 0.09, 0.08), at(-0.12, 0, 0.68), torso));
   for (int i = 0; i < n; ++i)
-    static_visuals_.push_back(box_part(Eigen::Vector3d(0.09, 0.06, 0.05), at(-0.09, i == 0 ? -0.22 : 0.22, 0.30), torso));
+    static_visuals_.push_back(make_box(Eigen::Vector3d(0.09, 0.06, 0.05), at(-0.09, i == 0 ? -0.22 : 0.22, 0.30), torso));
   for (auto& p : static_visuals_) p.body_id = -1;
 }
 
@@ -351,7 +343,7 @@ void Robot::build_hand(Arm& arm, int palm, const Eigen::Isometry3d& world_from_p
     MassModel m;
     m.mass = mass;
     const Eigen::Isometry3d pose = world_from_palm * Eigen::Translation3d(origin);
-    const int id = world_.create_body(name, BodyKind::RobotLink, {box_part(half, at(0, 0, z), rgb)}, m, mat, 0.05, pose);
+    const int id = world_.create_body(name, BodyKind::RobotLink, {make_box(half, at(0, 0, z), rgb)}, m, mat, 0.05, pose);
     build_poses_.emplace_back(id, pose);
     SimBody& sb = world_.mutable_body(id);
     sb.arm = arm_index;

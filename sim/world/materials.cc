@@ -6,25 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/world/yaml_fields.h"
+
 namespace grounded::sim {
-namespace {
-
-double positive(const YAML::Node& node, const std::string& where, const char* key, bool allow_zero) {
-  if (!node[key]) throw std::invalid_argument(where + ": missing field '" + key + "'");
-  double v = 0;
-  try {
-    v = node[key].as<double>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument(where + ": field '" + key + "' is not a number");
-  }
-  if (!std::isfinite(v) || v < 0 || (!allow_zero && v == 0))
-    throw std::invalid_argument(where + ": field '" + key + "' must be " +
-                                (allow_zero ? "non-negative" : "positive") + ", got " + std::to_string(v));
-  return v;
-}
-
-}  // namespace
-
 ContactSurface combine(const Material& a, const Material& b) {
   ContactSurface s;
   s.mu = std::sqrt(a.friction * b.friction);
@@ -49,18 +33,18 @@ MaterialTable MaterialTable::load(const std::string& path) {
     m.name = entry.first.as<std::string>();
     const YAML::Node& n = entry.second;
     const std::string where = "materials file '" + path + "', material '" + m.name + "'";
-    m.friction = positive(n, where, "friction", true);
-    m.restitution = positive(n, where, "restitution", true);
+    m.friction = yaml_positive(n, where, "friction", true);
+    m.restitution = yaml_positive(n, where, "restitution", true);
     if (m.restitution > 1) throw std::invalid_argument(where + ": field 'restitution' must be <= 1");
-    m.density = positive(n, where, "density", false);
-    m.stiffness = positive(n, where, "stiffness", false);
-    m.damping = positive(n, where, "damping", false);
+    m.density = yaml_positive(n, where, "density", false);
+    m.stiffness = yaml_positive(n, where, "stiffness", false);
+    m.damping = yaml_positive(n, where, "damping", false);
     if (!n["sound"]) throw std::invalid_argument(where + ": missing field 'sound'");
     const std::string swhere = where + ", sound";
-    m.sound.f0_hz = positive(n["sound"], swhere, "f0_hz", false);
-    m.sound.damping = positive(n["sound"], swhere, "damping", false);
-    m.sound.gain = positive(n["sound"], swhere, "gain", true);
-    m.sound.modes = static_cast<int>(positive(n["sound"], swhere, "modes", false));
+    m.sound.f0_hz = yaml_positive(n["sound"], swhere, "f0_hz", false);
+    m.sound.damping = yaml_positive(n["sound"], swhere, "damping", false);
+    m.sound.gain = yaml_positive(n["sound"], swhere, "gain", true);
+    m.sound.modes = static_cast<int>(yaml_positive(n["sound"], swhere, "modes", false));
     table.add(std::move(m));
   }
   return table;
