@@ -1,0 +1,1 @@
+grounded_algorithm_library(FAMILY vision DEPS Eigen3::Eigen grounded_opencv_core grounded_opencv_imgproc grounded_opencv_video)

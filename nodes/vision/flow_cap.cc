@@ -1,0 +1,97 @@
+#include "nodes/vision/flow_cap.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+namespace grounded::vision {
+
+FlowCap::FlowCap(FlowCapOptions o) : options_(o) {
+  auto bad = [](const std::string& m) { throw std::invalid_argument(m); };
+  if (!(o.cap_factor > 0) || !std::isfinite(o.cap_factor)) bad("cap_factor: must be finite and > 0");
+  if (!(o.still_threshold >= 0) || !std::isfinite(o.still_threshold)) bad("still_threshold: must be finite and >= 0");
+  if (!(o.pyr_scale > 0 && o.pyr_scale < 1)) bad("pyr_scale: must be in (0, 1)");
+  if (o.levels < 0) bad("levels: must be >= 0");
+  if (o.winsize < 1) bad("winsize: must be >= 1");
+  if (o.iterations < 1) bad("iterations: must be >= 1");
+  if (o.poly_n != 5 && o.poly_n != 7) bad("poly_n: must be 5 or 7");
+  if (!(o.poly_sigma > 0)) bad("poly_sigma: must be > 0");
+  cv::setNumThreads(0);  // see the header: bit-identical flow on any thread count
+}
+
+cv::Mat farneback_flow(const cv::Mat& prev, const cv::Mat& next, const FlowCapOptions& o) {
+  cv::Mat flow;
+  cv::calcOpticalFlowFarneback(prev, next, flow, o.pyr_scale, o.levels, o.winsize, o.iterations, o.poly_n,
+                               o.poly_sigma, 0);
+  return flow;
+}
+
+double FlowCap::max_flow_in(const cv::Rect& box) const {
+  if (flow_mag_.empty()) return 0.0;
+  const cv::Rect r = box & cv::Rect(0, 0, flow_mag_.cols, flow_mag_.rows);
+  if (r.empty()) return 0.0;
+  double hi = 0.0;
+  cv::minMaxLoc(flow_mag_(r), nullptr, &hi);
+  return hi;
+}
+
+void FlowCap::reset() {
+  prev_gray_.release();
+  flow_mag_.release();
+  prev_raw_.clear();
+  prev_out_.clear();
+}
+
+std::vector<Eigen::VectorXd> FlowCap::update(const cv::Mat& bgr, const std::vector<RawPosition>& raw) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("image: expected a non-empty CV_8UC3 BGR image");
+  for (size_t f = 0; f < raw.size(); ++f)
+    for (Eigen::Index c = 0; c < raw[f].position.size(); ++c)
+      if (!std::isfinite(raw[f].position(c)))
+        throw std::invalid_argument("positions: non-finite value for feature " + std::to_string(f) + ", column " +
+                                    std::to_string(c));
+  cv::Mat gray;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  if (prev_gray_.empty()) {
+    prev_gray_ = gray;
+    prev_raw_ = raw;
+    prev_out_.clear();
+    for (const auto& r : raw) prev_out_.push_back(r.position);
+    return prev_out_;
+  }
+  if (gray.size() != prev_gray_.size()) throw std::invalid_argument("image: size changed within an interaction");
+  if (raw.size() != prev_raw_.size()) throw std::invalid_argument("positions: feature count changed within an interaction");
+  const cv::Mat flow = farneback_flow(prev_gray_, gray, options_);
+  std::vector<cv::Mat> xy;
+  cv::split(flow, xy);
+  cv::magnitude(xy[0], xy[1], flow_mag_);
+  std::vector<Eigen::VectorXd> out(raw.size());
+  for (size_t f = 0; f < raw.size(); ++f) {
+    const Eigen::VectorXd& prev = prev_out_[f];
+    if (raw[f].position.size() != prev.size())
+      throw std::invalid_argument("positions: dims of feature " + std::to_string(f) + " changed within an interaction");
+    out[f] = raw[f].position;
+    const cv::Rect box = !prev_raw_[f].box.empty() ? prev_raw_[f].box : raw[f].box;
+    if (box.empty()) {
+      out[f].head(2) = prev.head(2);
+      continue;
+    }
+    const double m = max_flow_in(box);
+    if (m < options_.still_threshold) {
+      out[f].head(2) = prev.head(2);
+      continue;
+    }
+    Eigen::Vector2d d = raw[f].position.head(2) - prev.head(2);
+    const double cap = options_.cap_factor * m;
+    if (d.norm() > cap) d *= cap / d.norm();
+    out[f].head(2) = prev.head(2) + d;
+  }
+  prev_gray_ = gray;
+  prev_raw_ = raw;
+  prev_out_ = out;
+  return out;
+}
+
+}  // namespace grounded::vision

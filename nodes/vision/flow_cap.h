@@ -1,0 +1,86 @@
+// Optical-flow correction of tracked blob positions (Griffith 2011 §6.3.2):
+// "The optical flow was used to eliminate small vacillations of the feature
+// position during periods of no movement ... the displacement of the blob
+// from frame to frame was capped at 1.5 times the magnitude of the largest
+// vector in the segment of the optical flow field corresponding to the color
+// blob."
+//
+// Per feature and frame t > 0, with F = dense flow from frame t-1 to t and
+// m = the largest |F| inside the feature's blob box of frame t-1 (of frame t
+// when it was occluded at t-1):
+//   * still (m < still_threshold): the position stays at the previous output;
+//   * otherwise d = raw_t - out_{t-1} is shortened to cap_factor * m when
+//     longer: out_t = out_{t-1} + d.
+// No box at t-1 nor t (occluded throughout): out_t = out_{t-1}. Frame 0 and
+// the first frame after reset() pass the raw position through. z (a third
+// column, when present) passes through uncorrected: the flow is 2-D.
+//
+// Departures: Farneback's dense flow (OpenCV video module) instead of Sun et
+// al. (2010), which the thesis ran offline in Matlab; "segment of the flow
+// field corresponding to the blob" is read as the blob's bounding box in the
+// earlier frame, where the flow vectors start.
+//
+// Determinism: OpenCV's Farneback splits its smoothing passes into row
+// stripes by thread count, which changes the last bits of the flow. The
+// constructor therefore calls cv::setNumThreads(0) (OpenCV sequential, for
+// the whole process), so results are bit-identical on any machine thread
+// count. Not thread-safe: one FlowCap per stream.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+namespace grounded::vision {
+
+struct FlowCapOptions {
+  double cap_factor = 1.5;       // the thesis's 1.5 x the largest flow vector
+  double still_threshold = 0.5;  // px/frame; largest flow in the blob below this = still
+  // cv::calcOpticalFlowFarneback parameters (OpenCV's documented example values).
+  double pyr_scale = 0.5;
+  int levels = 3;
+  int winsize = 15;
+  int iterations = 3;
+  int poly_n = 5;
+  double poly_sigma = 1.2;
+};
+
+// One feature's raw tracker output for a frame.
+struct RawPosition {
+  Eigen::VectorXd position;  // [x, y] or [x, y, z]
+  cv::Rect box;              // blob box in this frame; empty = occluded
+};
+
+class FlowCap {
+ public:
+  // Throws std::invalid_argument naming a bad option (cap_factor <= 0,
+  // still_threshold < 0, pyr_scale outside (0, 1), levels < 0, winsize < 1,
+  // iterations < 1, poly_n not 5 or 7, poly_sigma <= 0).
+  explicit FlowCap(FlowCapOptions options = {});
+
+  // The corrected positions of every feature for this frame (same order and
+  // dims as `raw`). Throws std::invalid_argument for a non-BGR image, a size
+  // change within an interaction, or a feature count / dims change.
+  std::vector<Eigen::VectorXd> update(const cv::Mat& bgr, const std::vector<RawPosition>& raw);
+
+  // The largest flow magnitude (px) inside `box` of the last flow field; 0
+  // before the second frame.
+  double max_flow_in(const cv::Rect& box) const;
+
+  // Forget the previous frame (a new interaction).
+  void reset();
+
+  const FlowCapOptions& options() const { return options_; }
+
+ private:
+  FlowCapOptions options_;
+  cv::Mat prev_gray_, flow_mag_;
+  std::vector<RawPosition> prev_raw_;
+  std::vector<Eigen::VectorXd> prev_out_;
+};
+
+// Dense Farneback flow (CV_32FC2) from prev to next (CV_8UC1 grey images).
+cv::Mat farneback_flow(const cv::Mat& prev_gray, const cv::Mat& next_gray, const FlowCapOptions& options);
+
+}  // namespace grounded::vision

@@ -1,0 +1,5 @@
+# Algorithm tests (no engine).
+grounded_add_test(test_nodes_vision
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tracker_test.cc ${CMAKE_CURRENT_SOURCE_DIR}/flow_cap_test.cc
+          ${CMAKE_CURRENT_SOURCE_DIR}/object_crop_test.cc
+  LIBS grounded_vision LABELS unit)

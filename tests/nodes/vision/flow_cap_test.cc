@@ -1,0 +1,110 @@
+#include <gtest/gtest.h>
+
+#include "nodes/vision/color_blob_tracker.h"
+#include "nodes/vision/flow_cap.h"
+#include "tests/nodes/vision/synthetic.h"
+
+namespace grounded::vision {
+namespace {
+
+using namespace testing;
+
+// A textured green block (stripes of two greens, so the flow has something to
+// follow inside it) on a textured table.
+// 320x240 keeps Farneback (single-threaded) fast.
+cv::Mat frame(cv::Point block, bool flicker, cv::Point flicker_at = {260, 180}) {
+  cv::Mat img = table(320, 240);
+  for (int y = 0; y < img.rows; y += 16) cv::line(img, {0, y}, {img.cols, y}, cv::Scalar(100, 100, 100), 2);
+  for (int x = 0; x < img.cols; x += 16) cv::line(img, {x, 0}, {x, img.rows}, cv::Scalar(150, 150, 150), 2);
+  const cv::Rect r(block.x - 25, block.y - 25, 51, 51);
+  cv::rectangle(img, r, cv::Scalar(0, 200, 0), cv::FILLED);
+  for (int k = 0; k < 51; k += 8) cv::line(img, {r.x + k, r.y}, {r.x + k, r.y + 50}, cv::Scalar(0, 140, 0), 3);
+  // A colour flicker: a larger patch of the block's colour somewhere else for one frame.
+  if (flicker) cv::rectangle(img, cv::Rect(flicker_at.x - 40, flicker_at.y - 40, 81, 81), cv::Scalar(0, 200, 0), cv::FILLED);
+  return img;
+}
+
+struct FlowRun {
+  std::vector<double> raw_x, out_x, max_flow;
+};
+
+FlowRun track(const std::vector<cv::Point>& path, int flicker_frame) {
+  BlobTrackerOptions o;
+  o.features = {{"block", green_range(), 0.0}};
+  ColorBlobTracker tracker(o);
+  FlowCap cap;
+  FlowRun run;
+  for (size_t t = 0; t < path.size(); ++t) {
+    const cv::Mat img = frame(path[t], int(t) == flicker_frame);
+    const auto& obs = tracker.update(img);
+    const RawPosition raw{Eigen::Vector2d(obs[0].x, obs[0].y), obs[0].box};
+    const auto out = cap.update(img, {raw});
+    run.raw_x.push_back(obs[0].x);
+    run.out_x.push_back(out[0](0));
+    run.max_flow.push_back(t == 0 ? 0.0 : cap.max_flow_in(obs[0].box));
+  }
+  return run;
+}
+
+TEST(FlowCap, StillBlobIgnoresAColourFlicker) {
+  std::vector<cv::Point> path(8, cv::Point(100, 100));
+  const FlowRun r = track(path, 4);
+  EXPECT_NEAR(r.raw_x[4], 260, 1.0);  // the tracker jumps to the flicker
+  EXPECT_NEAR(r.raw_x[0], 100, 1.0);
+  for (size_t t = 0; t < path.size(); ++t) EXPECT_EQ(r.out_x[t], r.raw_x[0]) << "frame " << t;
+}
+
+TEST(FlowCap, MovingBlobPassesThroughAndAFlickerJumpIsCapped) {
+  std::vector<cv::Point> path;
+  for (int t = 0; t < 10; ++t) path.emplace_back(60 + 4 * t, 100);
+  const FlowRun clean = track(path, -1);
+  for (size_t t = 1; t < path.size(); ++t) {
+    EXPECT_GT(clean.max_flow[t], 2.0) << "Farneback sees the motion, frame " << t;
+    EXPECT_NEAR(clean.out_x[t], path[t].x, 1.0) << "frame " << t;
+  }
+  const FlowRun flick = track(path, 6);
+  EXPECT_NEAR(flick.raw_x[6], 260, 1.0);
+  const double step = flick.out_x[6] - flick.out_x[5];
+  EXPECT_GT(step, 0.0);
+  EXPECT_LE(step, 1.5 * 6.0 + 1e-9) << "capped at 1.5 x the largest flow (a few px), not a 300 px jump";
+  EXPECT_LT(std::abs(flick.out_x[6] - path[6].x), 10.0);
+}
+
+TEST(FlowCap, CapIsOneAndAHalfTimesTheLargestFlow) {
+  // A position 100 px off is pulled back to exactly prev + 1.5 m along the jump.
+  FlowCap cap;
+  const cv::Mat a = frame({100, 100}, false), b = frame({104, 100}, false);
+  const cv::Rect box(75, 75, 51, 51);
+  cap.update(a, {{Eigen::Vector2d(100, 100), box}});
+  const auto out = cap.update(b, {{Eigen::Vector2d(200, 100), box}});
+  const double m = cap.max_flow_in(box);
+  EXPECT_GT(m, 2.0);
+  EXPECT_NEAR(out[0](0), 100 + 1.5 * m, 1e-9);
+  EXPECT_NEAR(out[0](1), 100, 1e-9);
+}
+
+TEST(FlowCap, ZPassesThroughAndOcclusionHolds) {
+  FlowCap cap;
+  const cv::Mat a = frame({100, 100}, false);
+  cap.update(a, {{Eigen::Vector3d(200, 200, 1.0), cv::Rect()}});
+  const auto out = cap.update(a, {{Eigen::Vector3d(230, 200, 1.25), cv::Rect()}});
+  EXPECT_EQ(out[0](0), 200.0);
+  EXPECT_EQ(out[0](2), 1.25);
+}
+
+TEST(FlowCap, RejectsBadOptionsAndInputs) {
+  FlowCapOptions o;
+  o.cap_factor = 0;
+  EXPECT_THROW(FlowCap{o}, std::invalid_argument);
+  o = {};
+  o.poly_n = 6;
+  EXPECT_THROW(FlowCap{o}, std::invalid_argument);
+  FlowCap cap;
+  EXPECT_THROW(cap.update(cv::Mat(), {}), std::invalid_argument);
+  cap.update(table(), {{Eigen::Vector2d(1, 1), {}}});
+  EXPECT_THROW(cap.update(table(320, 240), {{Eigen::Vector2d(1, 1), {}}}), std::invalid_argument);
+  EXPECT_THROW(cap.update(table(), {{Eigen::Vector2d(NAN, 1), {}}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace grounded::vision
