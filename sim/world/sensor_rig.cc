@@ -38,6 +38,16 @@ SensorRig::SensorRig(World& world, SensorRigConfig config)
     o.seed = derive(config_.seed, 1 + i);
     head_.emplace_back(o);
   }
+  if (config_.microphone) {
+    MicrophoneOptions m = config_.microphone_options;
+    m.position_world = config_.microphone_position;
+    m.step_s = world_.config().dt;
+    m.seed = derive(config_.seed, 3);
+    microphone_ = std::make_unique<MicrophoneSynth>(m);
+    // Start the stream at the world's present time (silence is not rendered for the past).
+    std::vector<std::int16_t> discard;
+    microphone_->render_until(world_.time(), discard);
+  }
 }
 
 Eigen::Isometry3d SensorRig::zcam_pose() const { return Robot::zcam_pose(); }
@@ -46,6 +56,12 @@ Eigen::Isometry3d SensorRig::head_camera_pose(int index) const { return Robot::h
 
 void SensorRig::step() {
   world_.step();
+  std::vector<ContactEvent> events = world_.drain_contact_events();
+  if (microphone_) {
+    microphone_->push(events);
+    microphone_->render_until(world_.time() - 2 * world_.config().dt, audio_);
+  }
+  events_.insert(events_.end(), events.begin(), events.end());
   const double t = world_.time() + 1e-9;
   const bool zcam_due = config_.zcam && t >= static_cast<double>(zcam_next_) / config_.zcam_fps;
   const bool head_due = config_.head_cameras && t >= static_cast<double>(head_next_) / config_.head_fps;
@@ -70,6 +86,20 @@ void SensorRig::run_for(double seconds) {
 std::vector<TimedRgbd> SensorRig::drain_rgbd() {
   std::vector<TimedRgbd> out;
   out.swap(rgbd_);
+  return out;
+}
+
+std::vector<std::int16_t> SensorRig::drain_audio() {
+  std::vector<std::int16_t> out;
+  out.swap(audio_);
+  return out;
+}
+
+std::int64_t SensorRig::audio_samples_rendered() const { return microphone_ ? microphone_->samples_rendered() : 0; }
+
+std::vector<ContactEvent> SensorRig::drain_contact_events() {
+  std::vector<ContactEvent> out;
+  out.swap(events_);
   return out;
 }
 

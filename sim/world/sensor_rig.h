@@ -1,19 +1,24 @@
-// Wires the head's cameras to the world (issue 5, "Sensors"): after each physics step, captures
+// Wires the head's sensors to the world (issue 5, "Sensors"): after each physics step, captures
 // every frame that has fallen due on simulated time, from a SceneView built from the world's
 // geoms: the ZCam (colour 640x480 + depth 320x240) at 20 fps and the two head colour cameras
-// (640x480) at 15 fps. Frame k of a stream is taken at the first step ending at or after k / fps.
-// The renderer and its noise models are sim/render's (ColourCamera, ZCam).
+// (640x480) at 15 fps; frame k of a stream is taken at the first step ending at or after k / fps.
+// The microphone (44.1 kHz, 16-bit mono) is fed the world's contact events every step and
+// rendered up to two steps behind the world's time (a new contact's onset may lie up to two
+// steps back, and must be pushed before its samples are rendered). The renderer, the noise
+// models and the synthesiser are sim/render's and sim/sound's.
 //
-// Determinism: each camera has its own seed derived from SensorRigConfig::seed; a frame depends
-// only on the world's state, that seed and the frame index. The microphone is driven from
-// World::drain_contact_events (see sim/README.md); it is not part of this rig yet.
+// The rig drains World::drain_contact_events(); read them from SensorRig::drain_contact_events.
+// Determinism: each sensor has its own seed derived from SensorRigConfig::seed; a frame depends
+// only on the world's state, that seed and the frame index; audio only on the events and seed.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <vector>
 
 #include "sim/render/cameras.h"
+#include "sim/sound/microphone_synth.h"
 #include "sim/world/world.h"
 
 namespace grounded::sim {
@@ -23,6 +28,9 @@ struct SensorRigConfig {
   bool head_cameras = true;
   double zcam_fps = 20;
   double head_fps = 15;
+  bool microphone = true;
+  MicrophoneOptions microphone_options;  // position and seed are set by the rig
+  Eigen::Vector3d microphone_position{-0.06, 0.0, 0.72};  // in the head, between the cameras
   bool add_noise = true;
   std::uint64_t seed = 0;
 };
@@ -48,6 +56,11 @@ class SensorRig {
   void run_for(double seconds);
   std::vector<TimedRgbd> drain_rgbd();
   std::vector<TimedImage> drain_head_images();
+  // Audio samples rendered since the last call; sample n of the stream is at n / 44100 s of
+  // simulated time (audio_samples_rendered() - size() is the index of the first returned).
+  std::vector<std::int16_t> drain_audio();
+  std::int64_t audio_samples_rendered() const;
+  std::vector<ContactEvent> drain_contact_events();
   // Camera poses (the robot's head; the same fixed head pose when the world has no robot).
   Eigen::Isometry3d zcam_pose() const;
   Eigen::Isometry3d head_camera_pose(int index) const;
@@ -60,6 +73,9 @@ class SensorRig {
   std::uint64_t zcam_next_ = 0, head_next_ = 0;
   std::vector<TimedRgbd> rgbd_;
   std::vector<TimedImage> images_;
+  std::unique_ptr<MicrophoneSynth> microphone_;
+  std::vector<std::int16_t> audio_;
+  std::vector<ContactEvent> events_;
 };
 
 }  // namespace grounded::sim

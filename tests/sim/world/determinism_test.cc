@@ -24,8 +24,9 @@ void fnv(std::uint64_t& h, const void* data, std::size_t n) {
 }
 
 // A short chapter-5-like episode: the arm moves over a bucket and closes its hand while a block
-// drops in and rattles, with the cameras on for the last 0.15 s. Returns a hash of the world's
-// state and of every stream: proprioception, contact events, ZCam colour and depth, head images.
+// drops in and rattles, with the sensors on for the last 0.15 s. Returns a hash of the world's
+// state and of every stream: proprioception, contact events, audio, ZCam colour and depth, head
+// images.
 std::uint64_t episode(std::uint64_t seed) {
   WorldConfig c;
   c.seed = seed;
@@ -48,7 +49,12 @@ std::uint64_t episode(std::uint64_t seed) {
       fnv(h, s.q[a].data(), 7 * sizeof(double));
       fnv(h, s.tau[a].data(), 7 * sizeof(double));
     }
-  for (const ContactEvent& e : w.drain_contact_events()) {
+  std::vector<ContactEvent> events = w.drain_contact_events();
+  for (const ContactEvent& e : rig.drain_contact_events()) events.push_back(e);
+  const std::vector<std::int16_t> audio = rig.drain_audio();
+  EXPECT_GT(audio.size(), 6000u);  // 0.15 s at 44.1 kHz, less the two-step lag
+  fnv(h, audio.data(), audio.size() * sizeof(std::int16_t));
+  for (const ContactEvent& e : events) {
     fnv(h, &e.time_s, sizeof e.time_s);
     fnv(h, &e.normal_impulse, sizeof e.normal_impulse);
     fnv(h, &e.sliding_speed, sizeof e.sliding_speed);
