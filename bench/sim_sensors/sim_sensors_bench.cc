@@ -8,7 +8,6 @@
 #include "sim/render/cameras.h"
 #include "sim/render/demo_scene.h"
 #include "sim/render/counter_rng.h"
-#include "sim/sound/material_presets.h"
 #include "sim/sound/microphone_synth.h"
 
 namespace grounded::sim {
@@ -56,6 +55,8 @@ BENCHMARK(BM_DepthOnlyPass)->Unit(benchmark::kMillisecond);
 // bodies ringing) with sliding in between, pushed step by step as the physics would, plus room
 // noise. Counter sim_s_per_wall_s is the real-time factor.
 void BM_MicrophoneRattle(benchmark::State& state) {
+  // Representative modal parameters (graphs/materials.yaml ships the real ones).
+  const SoundMaterial plastic{900, 45, 0.6, 12}, metal{650, 4, 0.9, 24};
   const bool rattle = state.range(0) != 0;
   std::vector<ContactEvent> steps;  // one event per 1 ms step
   SplitMix64 rng(3);
@@ -63,8 +64,8 @@ void BM_MicrophoneRattle(benchmark::State& state) {
     ContactEvent e;
     e.time_s = 0.001 * k + 0.0005;
     e.body_a = 1, e.body_b = 2;
-    e.material_a = sound_preset(k % 7 == 0 ? "metal" : "plastic");
-    e.material_b = sound_preset("plastic");
+    e.material_a = k % 7 == 0 ? metal : plastic;
+    e.material_b = plastic;
     e.size_a_m = 0.25, e.size_b_m = 0.05;
     e.position_world = {0.75, 0, 0.85};
     // Alternate between separate bounces (new contact every 30 ms) and sliding contact.

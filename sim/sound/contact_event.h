@@ -15,10 +15,10 @@ namespace grounded::sim {
 //   damping decay rate in 1/s (amplitude ~ exp(-damping * t)) of a mode at f0_hz, i.e. of the
 //           lowest mode of a reference-size body; a mode at f decays at damping * f / f0_hz
 //           (constant loss factor eta = damping / (pi f0_hz)), so higher modes die sooner.
-//           Metal ~ 10-20, ceramic ~ 50, plastic ~ 100, wicker ~ 400, foam/rubber ~ 750-950.
+//           Metal ~ 2-20, ceramic ~ 20-50, plastic ~ 30-100, wicker ~ 250-400, foam ~ 400-900.
 //   gain    loudness scale (dimensionless, ~0.1-1)
 //   modes   number of modes to synthesise (0 = silent .. 64)
-// sim/sound/material_presets.h has values for the thesis's materials.
+// graphs/materials.yaml ships the values of the thesis's materials.
 struct SoundMaterial {
   double f0_hz;
   double damping;

@@ -42,7 +42,7 @@ struct MicrophoneOptions {
   double sample_rate_hz = 44100;                  // whole Hz
   Eigen::Vector3d position_world{0.05, 0, 1.5};   // in the robot's head (sim/world may move it)
   double step_s = 0.001;            // physics step: events of one pair closer than this are one contact
-  double impulse_gain = 10.0;       // modal amplitude (full scale) per N*s of new impulse, at 1 m, material gain 1
+  double impulse_gain = 6.0;        // modal amplitude (full scale) per N*s of new impulse, at 1 m, material gain 1
   double scrape_gain = 0.1;         // noise RMS (full scale) per W of friction power (N * m/s), at 1 m
   double min_excitation_ns = 1e-5;  // N*s: smaller impulse increases are ignored (solver jitter)
   double min_distance_m = 0.1;      // 1/r attenuation is clamped below this distance
