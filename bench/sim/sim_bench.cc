@@ -3,7 +3,8 @@
 // (scripted as a kinematic path, as if held), moved, shaken, flipped and dropped, while the hand
 // closes and opens. 10 s of simulated time per iteration.
 //   bench_sim --benchmark_filter=Physics   physics alone
-//   bench_sim --benchmark_filter=Sensors   plus the ZCam (20 fps RGB-D) and two head cameras (15 fps)
+//   bench_sim --benchmark_filter=Sensors   plus the ZCam (20 fps RGB-D), two head cameras (15 fps), microphone
+//   bench_sim --benchmark_filter=Microphone physics plus the microphone only
 // Counters: rtf = simulated seconds / wall seconds; rtf_cpu = simulated seconds / CPU seconds of
 // the stepping thread (the same on an idle machine; fairer on a loaded one).
 #include <benchmark/benchmark.h>
@@ -66,7 +67,7 @@ void trial(World& w, SensorRig* rig, Experimenter& e, double seconds) {
   }
 }
 
-void run(benchmark::State& state, bool sensors) {
+void run(benchmark::State& state, bool sensors, bool cameras = true) {
   const ObjectSpec bucket = find_object(load_shipped_object_set("ch5"), "red_bucket").spec;
   const BlockSpec block = find_block(load_shipped_blocks(), "small_block");
   const double seconds = 10.0;
@@ -79,7 +80,7 @@ void run(benchmark::State& state, bool sensors) {
     Experimenter e(*w);
     e.reset(bucket, block, seed++);
     std::unique_ptr<SensorRig> rig;
-    if (sensors) rig = std::make_unique<SensorRig>(*w, SensorRigConfig{});
+    if (sensors) rig = std::make_unique<SensorRig>(*w, SensorRigConfig{.zcam = cameras, .head_cameras = cameras});
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
     timespec c0{}, c1{};
@@ -88,7 +89,7 @@ void run(benchmark::State& state, bool sensors) {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cpu += (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
-    contacts += static_cast<double>(w->drain_contact_events().size());
+    contacts += static_cast<double>(rig ? rig->drain_contact_events().size() : w->drain_contact_events().size());
     benchmark::DoNotOptimize(w->state_hash());
   }
   state.counters["rtf"] = seconds * static_cast<double>(state.iterations()) / wall;
@@ -99,8 +100,10 @@ void run(benchmark::State& state, bool sensors) {
 
 void BM_Chapter5TrialPhysics(benchmark::State& state) { run(state, false); }
 void BM_Chapter5TrialSensors(benchmark::State& state) { run(state, true); }
+void BM_Chapter5TrialMicrophoneOnly(benchmark::State& state) { run(state, true, false); }
 BENCHMARK(BM_Chapter5TrialPhysics)->Unit(benchmark::kSecond)->Iterations(2);
 BENCHMARK(BM_Chapter5TrialSensors)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Chapter5TrialMicrophoneOnly)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace grounded::sim
