@@ -197,3 +197,29 @@ TEST(Robot, StraightLineDescentAndAssistedRimGraspLiftsABucket) {
 
 }  // namespace
 }  // namespace grounded::sim
+
+namespace grounded::sim {
+namespace {
+
+TEST(Robot, TwoArmsOnTheTorsoGiveTwentyEightProprioceptiveValues) {
+  WorldConfig c;
+  c.arms = 2;
+  World w(c);
+  ASSERT_EQ(w.robot().arm_count(), 2);
+  Vector7d q = WamModel::ready_pose();
+  q[0] -= 0.3;
+  w.robot().arm(1).set_joint_targets(q);
+  w.step_for(1.0);
+  EXPECT_LT((w.robot().arm(1).joint_positions() - q).cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_LT((w.robot().arm(0).joint_positions() - WamModel::ready_pose()).cwiseAbs().maxCoeff(), 0.01);
+  // The left arm is the right arm mirrored across the torso (y = +0.22 vs -0.22).
+  EXPECT_NEAR(w.robot().arm(1).world_from_base().translation().y(), 0.22, 1e-12);
+  const auto samples = w.robot().drain_proprioception();
+  ASSERT_FALSE(samples.empty());
+  std::size_t values = 0;
+  for (std::size_t a = 0; a < samples.back().q.size(); ++a) values += samples.back().q[a].size() + samples.back().tau[a].size();
+  EXPECT_EQ(values, 28u);  // thesis chapter 3: position and torque of 7 joints of 2 arms
+}
+
+}  // namespace
+}  // namespace grounded::sim
