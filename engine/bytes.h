@@ -90,7 +90,9 @@ class ByteWriter {
   // u64 byte count + bytes.
   void write_blob(std::string_view bytes);
   // The bytes alone.
-  void write_raw(const void* data, size_t n) { out_.append(static_cast<const char*>(data), n); }
+  void write_raw(const void* data, size_t n) {
+    if (n > 0) out_.append(static_cast<const char*>(data), n);
+  }
 
   // u64 element count + elements.
   template <bytes_detail::Scalar T>
@@ -178,7 +180,7 @@ class ByteReader {
     std::vector<T> values(static_cast<size_t>(count));
     const char* p = data_.data() + pos_;
     if constexpr (std::endian::native == std::endian::little) {
-      std::memcpy(values.data(), p, values.size() * sizeof(T));
+      if (!values.empty()) std::memcpy(values.data(), p, values.size() * sizeof(T));
     } else {
       for (size_t i = 0; i < values.size(); ++i)
         values[i] = std::bit_cast<T>(bytes_detail::load_le<bytes_detail::Bits<T>>(p + i * sizeof(T)));

@@ -532,6 +532,48 @@ TEST_F(RecordLog, KilledWriterLeavesEveryWholeRecordReadable) {
   }
 }
 
+TEST_F(RecordLog, FailedWriteCutsThePartialFrameAndSticks) {
+  // A file-size limit makes a write fail part-way (EFBIG) in a child.
+  const std::string log = path("full_disk.log");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::signal(SIGXFSZ, SIG_IGN);
+    const rlimit lim{10000, 10000};
+    if (::setrlimit(RLIMIT_FSIZE, &lim) != 0) ::_exit(100);
+    auto writer = LogWriter::create(log, test_header());
+    if (!writer) ::_exit(101);
+    int appended = 0;
+    Status failed;
+    for (uint64_t i = 0; i < 10 && failed; ++i) {
+      failed = writer->append(make_record(i, 3000));
+      if (failed) ++appended;
+    }
+    if (failed) ::_exit(102);  // never hit the limit
+    if (failed.error().message().find("write failed at byte offset") == std::string::npos)
+      ::_exit(103);
+    auto again = writer->append(make_record(0, 1));  // sticks, even for a small record
+    if (again || again.error().message() != failed.error().message()) ::_exit(104);
+    if (writer->close()) ::_exit(105);  // close reports it too
+    ::_exit(appended);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  const int appended = WEXITSTATUS(status);
+  ASSERT_LT(appended, 100) << "child check " << appended << " failed";
+  EXPECT_EQ(appended, 3);  // header ~300 bytes + 3 frames of ~3070 bytes fit in 10000
+
+  auto reader = LogReader::open(log);
+  ASSERT_TRUE(reader) << reader.error().to_string();
+  const auto back = read_all(*reader);
+  ASSERT_EQ(back.size(), static_cast<size_t>(appended));
+  for (int i = 0; i < appended; ++i) EXPECT_EQ(back[i], make_record(i, 3000));
+  EXPECT_FALSE(reader->truncated());  // the partial frame was cut off
+  EXPECT_FALSE(reader->complete());
+  EXPECT_EQ(reader->offset(), fs::file_size(log));
+}
+
 TEST_F(RecordLog, ScanSummarisesACleanLog) {
   std::vector<LogRecord> records;
   for (uint64_t i = 0; i < 30; ++i) records.push_back(make_record(i, 4));
