@@ -1,0 +1,89 @@
+// vision.ObjectCrop: the visual model's 30x30 depth image of the object
+// (nodes/vision/object_crop.h) as a Matrix row of size^2 values.
+#include "engine/registry.h"
+#include "nodes/data/image.h"
+#include "nodes/data/signals.h"
+#include "nodes/data/signals_node_util.h"
+#include "nodes/data/table.h"
+#include "nodes/vision/object_crop.h"
+#include "nodes/vision/vision_node_util.h"
+
+namespace grounded::vision {
+
+class ObjectCropNode : public Node {
+ public:
+  static Contract contract() {
+    return Contract("vision.ObjectCrop",
+                    "Background subtraction, bounding box of the largest foreground blob, the depth image's crop "
+                    "under it scaled to size x size (thesis: 30 x 30)")
+        .input("image", "Image", "colour frames")
+        .input("depth", "DepthImage", "depth frames at the same timestamps (any size; the box is scaled)")
+        .optional_input("background", "Image",
+                        "background frames (an empty table); the latest one is used. Unwired: the first colour "
+                        "frame of the stream is the background")
+        .output("crop", "Matrix", "one row of size^2 depth values (metres, row-major), row named <object>/<trial>")
+        .output("depth_crop", "DepthImage", "the same crop as a size x size depth image")
+        .param_int("threshold", 30, "per-channel colour difference (0..255) counted as foreground", 0, 255)
+        .param_int("min_area", 50, "smallest foreground blob (px)", 1)
+        .param_int("size", 30, "output side in pixels", 1, 1024)
+        .param_enum("emit", {"every", "first"}, "every",
+                    "every: a crop for every frame with a foreground; first: only the first per interaction");
+  }
+
+  Status open(Context& ctx) override {
+    options_.threshold = ctx.param<int>("threshold");
+    options_.min_area = ctx.param<int>("min_area");
+    options_.size = ctx.param<int>("size");
+    first_only_ = ctx.param<std::string>("emit") == "first";
+    return {};
+  }
+
+  Status process(Context& ctx) override {
+    if (ctx.has("background")) background_ = ctx.input<data::Image>("background").bgr;
+    if (!ctx.has("image")) return {};
+    const cv::Mat& bgr = ctx.input<data::Image>("image").bgr;
+    if (background_.empty()) {
+      if (!ctx.wired("background")) {
+        background_ = bgr;  // the first frame is the empty scene
+        return {};
+      }
+      ++skipped_;  // no background yet
+      return {};
+    }
+    if (!ctx.has("depth")) return node_error(ctx, "input 'depth' has no packet at this timestamp");
+    if (split_.ends_current(ctx)) split_.clear();
+    const bool new_interaction = split_.frames() == 0;
+    split_.add_frame(ctx);
+    if (first_only_ && !new_interaction && done_) return {};
+    if (new_interaction) done_ = false;
+    return data::guarded(ctx, "", [&]() -> Status {
+      const auto crop = crop_object(bgr, background_, ctx.input<data::DepthImage>("depth").metres, options_);
+      if (!crop) {
+        ++empty_;
+        return {};
+      }
+      done_ = true;
+      data::Table row;
+      row.values = flatten_crop(crop->depth);
+      row.rows = {data::item_name(*split_.meta(), count_++)};
+      ctx.emit("crop", std::move(row));
+      if (ctx.output_wired("depth_crop")) ctx.emit("depth_crop", data::DepthImage{crop->depth});
+      return {};
+    });
+  }
+
+  Status close(Context& ctx) override {
+    ctx.result() = {{"crops", count_}, {"frames_without_foreground", empty_}, {"frames_before_background", skipped_}};
+    return {};
+  }
+
+ private:
+  ObjectCropOptions options_;
+  bool first_only_ = false, done_ = false;
+  cv::Mat background_;
+  InteractionSplitter split_;
+  size_t count_ = 0, empty_ = 0, skipped_ = 0;
+};
+GROUNDED_REGISTER_NODE(ObjectCropNode);
+
+}  // namespace grounded::vision
