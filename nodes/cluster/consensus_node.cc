@@ -1,0 +1,90 @@
+// cluster.Consensus: supra-consensus of several labellings (CSPA, HGPA, MCLA;
+// nodes/cluster/consensus.h), from a LabelSet or from a user's CSV read with
+// io.ReadCsv (items x labellings, a negative cell = missing).
+#include "engine/registry.h"
+#include "nodes/cluster/consensus.h"
+#include "nodes/data/signals_node_util.h"
+#include "nodes/data/table.h"
+
+namespace grounded::cluster {
+
+class ConsensusNode : public Node {
+ public:
+  static Contract contract() {
+    return Contract("cluster.Consensus",
+                    "Consensus of several labellings of the same items (Strehl & Ghosh 2002 CSPA/HGPA/MCLA)")
+        .input("labelings", "Any",
+               "a LabelSet, or a Matrix with one labelling per column (items x labellings; negative = missing)")
+        .output("labels", "Labels", "consensus cluster of each item (-1 if no labelling labels it)")
+        .output("anmi", "Matrix",
+                "average NMI of every candidate: rows are methods, columns k = k_min.. (up to k_max or the item count)")
+        .param_int("k_min", 2, "smallest number of consensus clusters tried", 1, 100000)
+        .param_int("k_max", 10, "largest number of consensus clusters tried", 1, 100000)
+        .param_list("methods", ParamKind::StringList, nlohmann::json{"cspa", "hgpa", "mcla"},
+                    "consensus functions to try: cspa, hgpa, mcla")
+        .param_int("seed", -1, "partitioner seed; -1 derives it from the graph seed and node id", -1, 9.0e18);
+  }
+
+  Status process(Context& ctx) override {
+    const Packet& p = ctx.packet("labelings");
+    return data::guarded(ctx, "", [&]() -> Status {
+      std::vector<std::vector<int>> labelings;
+      std::vector<std::string> items, names;
+      if (p.holds<data::LabelSet>()) {
+        const auto& s = p.get<data::LabelSet>();
+        labelings = s.labelings;
+        items = s.items;
+        names = s.names;
+      } else if (p.holds<data::Table>()) {
+        const auto& t = p.get<data::Table>();
+        labelings = labelings_from_matrix(t.values);
+        items = t.rows;
+        names = t.columns;
+      } else {
+        return node_error(ctx, "labelings: expects a LabelSet or a Matrix, got " + p.type().name);
+      }
+      for (size_t q = 0; q < labelings.size(); ++q)
+        if (!items.empty() && labelings[q].size() != items.size())
+          return node_error(ctx, "labelings: labelling '" + (q < names.size() ? names[q] : std::to_string(q)) +
+                                     "' has " + std::to_string(labelings[q].size()) + " labels for " +
+                                     std::to_string(items.size()) + " items");
+      ConsensusOptions options;
+      options.k_min = ctx.param<int>("k_min");
+      options.k_max = ctx.param<int>("k_max");
+      options.methods.clear();
+      for (const auto& m : ctx.param<std::vector<std::string>>("methods"))
+        options.methods.push_back(parse_consensus_method(m));
+      options.seed = data::seed_param(ctx);
+      const ConsensusResult r = consensus(labelings, options);
+
+      ctx.emit("labels", data::Labels{items, r.labels});
+      ctx.emit("anmi", anmi_table(r, options));
+      nlohmann::json candidates = nlohmann::json::array();
+      for (const auto& c : r.candidates)
+        candidates.push_back({{"method", to_string(c.method)}, {"k", c.k}, {"anmi", c.anmi}});
+      ctx.result() = {{"method", to_string(r.method)}, {"k", r.k},         {"clusters", r.clusters},
+                      {"anmi", r.anmi},                {"labelings", labelings.size()},
+                      {"items", r.labels.size()},      {"candidates", candidates}};
+      return {};
+    });
+  }
+
+ private:
+  // methods x k, for the k actually tried (consensus() caps k at the number of
+  // labelled items).
+  static data::Table anmi_table(const ConsensusResult& r, const ConsensusOptions& o) {
+    data::Table t;
+    int k_lo = o.k_min, k_hi = 0;
+    for (const auto& c : r.candidates) k_lo = std::min(k_lo, c.k), k_hi = std::max(k_hi, c.k);
+    t.values = Eigen::MatrixXd::Zero(Eigen::Index(o.methods.size()), std::max(0, k_hi - k_lo + 1));
+    for (const auto m : o.methods) t.rows.push_back(to_string(m));
+    for (int k = k_lo; k <= k_hi; ++k) t.columns.push_back("k=" + std::to_string(k));
+    for (const auto& c : r.candidates)
+      for (size_t m = 0; m < o.methods.size(); ++m)
+        if (o.methods[m] == c.method) t.values(Eigen::Index(m), c.k - k_lo) = c.anmi;
+    return t;
+  }
+};
+GROUNDED_REGISTER_NODE(ConsensusNode);
+
+}  // namespace grounded::cluster

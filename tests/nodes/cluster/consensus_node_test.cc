@@ -1,0 +1,69 @@
+// cluster.Consensus through a graph, from a user's CSV of labellings (items x
+// labellings, negative = missing).
+#include <gtest/gtest.h>
+
+#include "tests/nodes/cluster/node_graph_util.h"
+
+namespace grounded {
+namespace {
+
+using testing::failure_text;
+using testing::results;
+using testing::run_graph;
+
+std::string graph(const std::string& params) {
+  return R"(
+graph: consensus
+nodes:
+  - {id: read, type: io.ReadCsv, params: {path: labelings.csv}, outputs: {table: labelings}}
+  - {id: consensus, type: cluster.Consensus, params: )" +
+         params + R"(, inputs: {labelings: labelings}, outputs: {labels: labels, anmi: anmi}}
+  - {id: labels, type: io.WriteJson, inputs: {in: labels}}
+  - {id: anmi, type: io.WriteJson, inputs: {in: anmi}}
+)";
+}
+
+// Three labellings that agree up to renaming; the third misses item c.
+const char* kAgreeing =
+    "item,audio,vision,touch\n"
+    "a,0,1,0\nb,0,1,0\nc,0,1,-1\nd,1,0,1\ne,1,0,1\nf,1,0,1\n";
+
+TEST(ConsensusNode, AgreeingLabellingsGiveTheirPartitionWithAnmiOne) {
+  const auto out = run_graph("consensus_agree", graph("{k_min: 2, k_max: 3, methods: [cspa, mcla], seed: 3}"),
+                             {{"labelings.csv", kAgreeing}});
+  ASSERT_TRUE(out.ok()) << failure_text(out);
+  const auto& r = results(out);
+  EXPECT_EQ(r["labels"], nlohmann::json::parse(R"({"items":["a","b","c","d","e","f"],"labels":[0,0,0,1,1,1]})"));
+  EXPECT_EQ(r["consensus"]["method"], "cspa");
+  EXPECT_EQ(r["consensus"]["k"], 2);
+  EXPECT_EQ(r["consensus"]["clusters"], 2);
+  EXPECT_EQ(r["consensus"]["labelings"], 3);
+  EXPECT_DOUBLE_EQ(r["consensus"]["anmi"].get<double>(), 1.0);
+  ASSERT_EQ(r["consensus"]["candidates"].size(), 4u);  // (k=2, k=3) x (cspa, mcla)
+  // anmi: methods x k; k = 2 recovers the partition exactly with both methods.
+  EXPECT_EQ(r["anmi"]["rows"], nlohmann::json::parse(R"(["cspa","mcla"])"));
+  EXPECT_EQ(r["anmi"]["columns"], nlohmann::json::parse(R"(["k=2","k=3"])"));
+  EXPECT_DOUBLE_EQ(r["anmi"]["values"][0][0].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(r["anmi"]["values"][1][0].get<double>(), 1.0);
+  for (int m : {0, 1}) EXPECT_LT(r["anmi"]["values"][m][1].get<double>(), 1.0);  // 3 parts of 2 true clusters
+}
+
+TEST(ConsensusNode, NamesTheNonIntegerCell) {
+  const auto out = run_graph("consensus_nonint", graph("{}"), {{"labelings.csv", "item,x,y\na,0,1\nb,1.5,0\n"}});
+  EXPECT_NE(failure_text(out).find("labelings: non-integer value 1.5"), std::string::npos) << failure_text(out);
+  EXPECT_NE(failure_text(out).find("row 1, column 0"), std::string::npos) << failure_text(out);
+}
+
+TEST(ConsensusNode, RefusesAnUnknownMethod) {
+  const auto out = run_graph("consensus_method", graph("{methods: [cspa, kmeans]}"), {{"labelings.csv", kAgreeing}});
+  EXPECT_NE(failure_text(out).find("node 'consensus' (cluster.Consensus) at t=0 ns: methods: unknown method 'kmeans'"),
+            std::string::npos)
+      << failure_text(out);
+}
+
+TEST(ConsensusNode, GroundTruthIsRefusedByValidation) {
+  testing::expect_truth_refused("consensus_truth", "cluster.Consensus", "labelings");
+}
+
+}  // namespace
+}  // namespace grounded
