@@ -1,0 +1,66 @@
+#include "hal/behaviours/block_behaviours.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace grounded::hal {
+
+namespace {
+Eigen::Isometry3d grasp_target(const Eigen::Vector3d& p, double yaw) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = palm_down(yaw);
+  t.translation() = p;
+  return t;
+}
+}  // namespace
+
+GraspResult grasp_block(Robot& robot, const Eigen::Vector2d& block_xy, const GraspBlockOptions& o) {
+  GraspResult r;
+  r.span = {"grasp_block", robot.now_ns(), 0};
+  Arm& arm = robot.arm();
+  robot.hand().open();
+  arm.move_cartesian(grasp_target({block_xy.x(), block_xy.y(), o.approach_height}, o.yaw));
+  robot.wait(o.approach_s);
+  arm.move_linear(grasp_target({block_xy.x(), block_xy.y(), o.grasp_height}, o.yaw), o.descend_s);
+  robot.wait(o.descend_s);
+  robot.hand().grasp(o.force_limit_n);
+  robot.wait(o.close_s);
+  arm.move_linear(grasp_target({block_xy.x(), block_xy.y(), o.lift_height}, o.yaw), o.lift_s);
+  robot.wait(o.lift_s);
+  r.grasped = robot.hand().grasp_succeeded();
+  r.span.end_ns = robot.now_ns();
+  return r;
+}
+
+PositionResult position_above(Robot& robot, const Eigen::Vector2d& object_xy, const DropPointDistribution& where,
+                              const PositionAboveOptions& o) {
+  PositionResult r;
+  r.span = {"position_above", robot.now_ns(), 0};
+  std::mt19937_64 rng(o.seed);
+  r.drop_point = object_xy + where.sample(rng);
+  Arm& arm = robot.arm();
+  const Eigen::Isometry3d now = arm.grasp_pose();
+  // Keep the current palm orientation's yaw: palm y in the world's xy plane.
+  const Eigen::Vector3d palm_y = now.linear().col(1);
+  const double yaw = std::atan2(palm_y.y(), palm_y.x());
+  // Rise first (a third of the time), then across: the block never sweeps low over the object.
+  const double rise_s = o.move_s / 3;
+  const Eigen::Vector3d here = now.translation();
+  arm.move_linear(grasp_target({here.x(), here.y(), std::max(here.z(), o.drop_height)}, yaw), rise_s);
+  robot.wait(rise_s);
+  arm.move_linear(grasp_target({r.drop_point.x(), r.drop_point.y(), o.drop_height}, yaw), o.move_s - rise_s);
+  robot.wait(o.move_s - rise_s);
+  r.span.end_ns = robot.now_ns();
+  return r;
+}
+
+BehaviourSpan drop_block(Robot& robot, const DropBlockOptions& o) {
+  BehaviourSpan s{"drop_block", robot.now_ns(), 0};
+  robot.hand().open();
+  robot.wait(o.settle_s);
+  s.end_ns = robot.now_ns();
+  return s;
+}
+
+}  // namespace grounded::hal

@@ -1,0 +1,103 @@
+#include "hal/behaviours/object_behaviours.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace grounded::hal {
+
+namespace {
+Eigen::Isometry3d at(const Eigen::Vector3d& p, double yaw) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = palm_down(yaw);
+  t.translation() = p;
+  return t;
+}
+void check_duration(double s, const char* what) {
+  if (!std::isfinite(s) || s <= 0) throw std::invalid_argument(std::string(what) + ": duration_s must be > 0");
+}
+}  // namespace
+
+GraspResult grasp_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
+                         const GraspObjectOptions& o) {
+  if (!(top_width_m > 0) || !(height_m > 0) || !std::isfinite(top_width_m) || !std::isfinite(height_m))
+    throw std::invalid_argument("grasp_object: top_width_m and height_m must be > 0");
+  GraspResult r;
+  r.span = {"grasp_object", robot.now_ns(), 0};
+  const double yaw = -M_PI / 2;  // closing direction along -y: F3 outside the right-hand wall
+  const Eigen::Vector3d grasp(object_xy.x(), object_xy.y() - (0.5 * top_width_m - o.rim_inset), height_m + o.grasp_above_rim);
+  robot.hand().open();
+  robot.arm().move_cartesian(at(grasp + Eigen::Vector3d(0, 0, o.approach_above), yaw));
+  robot.wait(o.approach_s);
+  robot.arm().move_linear(at(grasp, yaw), o.descend_s);
+  robot.wait(o.descend_s);
+  robot.hand().grasp(o.force_limit_n);
+  robot.wait(o.close_s);
+  robot.arm().move_linear(at(grasp + Eigen::Vector3d(0, 0, o.lift), yaw), o.lift_s);
+  robot.wait(o.lift_s);
+  r.grasped = robot.hand().grasp_succeeded();
+  r.span.end_ns = robot.now_ns();
+  return r;
+}
+
+BehaviourSpan move_right(Robot& robot, const MoveRightOptions& o) {
+  check_duration(o.duration_s, "move_right");
+  BehaviourSpan s{"move_right", robot.now_ns(), 0};
+  Eigen::Isometry3d t = robot.arm().grasp_pose();
+  t.translation().y() -= o.distance;
+  robot.arm().move_linear(t, o.duration_s);
+  robot.wait(o.duration_s);
+  s.end_ns = robot.now_ns();
+  return s;
+}
+
+BehaviourSpan shake(Robot& robot, const ShakeOptions& o) {
+  check_duration(o.duration_s, "shake");
+  BehaviourSpan s{"shake", robot.now_ns(), 0};
+  Arm& arm = robot.arm();
+  const Eigen::VectorXd held = arm.joint_state().q;
+  const double speed = arm.limits().max_velocity.minCoeff();
+  const int n = static_cast<int>(std::lround(o.duration_s / o.command_period_s));
+  for (int k = 1; k <= n; ++k) {
+    const double phase = std::sin(2 * M_PI * o.frequency_hz * k * o.command_period_s);
+    Eigen::VectorXd q = held;
+    q[0] += o.shoulder_amplitude * phase;
+    q[5] += o.wrist_amplitude * phase;
+    arm.move_joints(q, speed);
+    robot.wait(o.command_period_s);
+  }
+  arm.move_joints(held, 1.0);  // n periods end at phase 0: back where it started
+  s.end_ns = robot.now_ns();
+  return s;
+}
+
+BehaviourSpan flip(Robot& robot, const FlipOptions& o) {
+  check_duration(o.duration_s, "flip");
+  BehaviourSpan s{"flip", robot.now_ns(), 0};
+  Eigen::VectorXd q = robot.arm().joint_state().q;
+  const JointLimits& l = robot.arm().limits();
+  // Twist (or pitch) the other way round when this way would pass a joint limit: the object
+  // turns over either way.
+  const auto turn = [&](int j, double by) {
+    q[j] += (q[j] + by > l.upper[j] || q[j] + by < l.lower[j]) ? -by : by;
+  };
+  turn(6, o.wrist_twist);
+  turn(5, o.wrist_pitch);
+  const double speed = std::max(std::abs(o.wrist_twist), std::abs(o.wrist_pitch)) / o.duration_s;
+  robot.arm().move_joints(q, speed);
+  robot.wait(o.duration_s);
+  s.end_ns = robot.now_ns();
+  return s;
+}
+
+BehaviourSpan drop_object(Robot& robot, const DropObjectOptions& o) {
+  check_duration(o.duration_s, "drop_object");
+  BehaviourSpan s{"drop_object", robot.now_ns(), 0};
+  robot.hand().open();
+  robot.wait(o.duration_s);
+  s.end_ns = robot.now_ns();
+  return s;
+}
+
+}  // namespace grounded::hal

@@ -1,0 +1,58 @@
+// The object behaviours of chapter 5 (issue 6): grasp object (detecting a failed grasp), move
+// right (3 s), shake (4 s), flip (2 s), drop object (1 s). Written against hal::Robot only. The
+// object's place and size are the experimenter's knowledge, passed in by the caller.
+//
+// grasp_object grasps the rim nearest the robot's right (palm down, F3 outside the wall, F1 and
+// F2 inside), as the sim's rim-grasp test does; in the sim, holding a bucket by its rim needs
+// WorldConfig.grasp_assist (friction alone lets it pivot out of the pinch; sim/README.md).
+// The motions after it (move, shake, flip, drop) act on whatever the hand holds.
+#pragma once
+#include <Eigen/Core>
+
+#include "hal/behaviours/behaviour.h"
+#include "hal/behaviours/block_behaviours.h"
+#include "hal/interfaces/robot.h"
+
+namespace grounded::hal {
+
+struct GraspObjectOptions {
+  double rim_inset = 0.005;       // m: grasp point this far inside the rim's outer edge (about half a wall)
+  double grasp_above_rim = 0.035; // m: grasp point above the rim: the open fingertips (~8.5 cm below it) 5 cm down the wall
+  double approach_above = 0.15;  // m: start of the straight-line descent above the grasp point
+  double lift = 0.15;            // m: straight up after closing
+  double approach_s = 2.5, descend_s = 2.0, close_s = 1.0, lift_s = 2.0;
+  double force_limit_n = 20.0;
+};
+// object_xy: centre; top_width_m: rim diameter (or side along y); height_m: rim height.
+// grasped = Hand::grasp_succeeded() after the lift (the protocol repeats a failed trial).
+GraspResult grasp_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
+                         const GraspObjectOptions& options = {});
+
+struct MoveRightOptions {
+  double distance = 0.20;   // m, towards the robot's right (world -y)
+  double duration_s = 3.0;  // thesis ch5: 3 s
+};
+BehaviourSpan move_right(Robot& robot, const MoveRightOptions& options = {});
+
+struct ShakeOptions {
+  double duration_s = 4.0;       // thesis ch5: 4 s
+  double frequency_hz = 2.0;
+  double shoulder_amplitude = 0.12;  // rad on J1 (side to side)
+  double wrist_amplitude = 0.20;     // rad on J6 (peak joint speed 2 pi f a = 2.5 rad/s < 3)
+  double command_period_s = 0.01;    // a new joint target every 10 ms
+};
+BehaviourSpan shake(Robot& robot, const ShakeOptions& options = {});
+
+struct FlipOptions {
+  double duration_s = 2.0;   // thesis ch5: 2 s
+  double wrist_twist = M_PI / 2;  // rad added to J7
+  double wrist_pitch = -1.2;      // rad added to J6: fingers turned sideways, the opening down
+};
+BehaviourSpan flip(Robot& robot, const FlipOptions& options = {});
+
+struct DropObjectOptions {
+  double duration_s = 1.0;  // thesis ch5: 1 s
+};
+BehaviourSpan drop_object(Robot& robot, const DropObjectOptions& options = {});
+
+}  // namespace grounded::hal

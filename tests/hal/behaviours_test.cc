@@ -1,0 +1,148 @@
+// The behaviours on the simulation, judged from the world's ground truth (here in the test only;
+// the behaviours see only the HAL and the experimenter's marks).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+
+#include "hal/behaviours/block_behaviours.h"
+#include "hal/behaviours/object_behaviours.h"
+#include "hal/sim/sim_robot.h"
+#include "sim/world/experimenter.h"
+
+namespace grounded::hal {
+namespace {
+
+SimRobotConfig physics_only() {
+  SimRobotConfig c;
+  c.rig.zcam = false;
+  c.rig.head_cameras = false;
+  c.rig.microphone = false;
+  return c;
+}
+
+// One trial's world: the experimenter puts `object` and the small block at their marks.
+struct Trial {
+  explicit Trial(const std::string& object, std::uint64_t seed, bool assist = false, const std::string& set = "ch5")
+      : world(config(seed, assist)), experimenter(world) {
+    spec = sim::find_object(sim::load_shipped_object_set(set), object).spec;
+    experimenter.reset(spec, sim::find_block(sim::load_shipped_blocks(), "small_block"), seed);
+    robot = std::make_unique<SimRobot>(world, physics_only());
+  }
+  static sim::WorldConfig config(std::uint64_t seed, bool assist) {
+    sim::WorldConfig c;
+    c.seed = seed;
+    c.grasp_assist = assist;
+    return c;
+  }
+  // The experimenter's knowledge: where the marks are (not where the noisy reset put things).
+  Eigen::Vector2d object_mark() const { return {0.55, -0.10}; }
+  Eigen::Vector2d block_mark() const { return {0.45, -0.35}; }
+  Eigen::Vector3d block() const { return world.pose(experimenter.block_id()).translation(); }
+  Eigen::Vector3d object() const { return world.pose(experimenter.object_id()).translation(); }
+  sim::World world;
+  sim::Experimenter experimenter;
+  sim::ObjectSpec spec;
+  std::unique_ptr<SimRobot> robot;
+};
+
+TEST(Behaviours, GraspBlockLiftsItAndDropBlockLetsItFallIntoTheContainer) {
+  Trial t("red_bucket", 21);
+  const GraspResult g = grasp_block(*t.robot, t.block_mark());
+  EXPECT_TRUE(g.grasped);
+  EXPECT_EQ(g.span.name, "grasp_block");
+  EXPECT_EQ(g.span.end_ns - g.span.start_ns, 7'000'000'000);  // 2.5 + 1.5 + 1 + 2 s
+  EXPECT_GT(t.block().z(), 0.18) << "the block was not lifted";
+  // Straight above the centre (s.d. 0): it must land inside.
+  const PositionResult p = position_above(*t.robot, t.object_mark(), DropPointDistribution::ch5(0.24, 0.0));
+  EXPECT_EQ(p.drop_point, t.object_mark());
+  EXPECT_LT((t.robot->arm().grasp_pose().translation().head<2>() - p.drop_point).norm(), 0.01);
+  EXPECT_NEAR(t.robot->arm().grasp_pose().translation().z(), 0.42, 0.01);
+  EXPECT_GT(t.block().z(), 0.30) << "the block was lost on the way";
+  drop_block(*t.robot);
+  EXPECT_FALSE(t.robot->hand().grasp_succeeded());
+  EXPECT_TRUE(t.world.block_inside(t.experimenter.object_id(), t.experimenter.block_id()));
+}
+
+TEST(Behaviours, GraspOnNothingIsReportedAsFailed) {
+  sim::World world;
+  SimRobot robot(world, physics_only());
+  const GraspResult g = grasp_block(robot, Eigen::Vector2d(0.45, -0.35));
+  EXPECT_FALSE(g.grasped);
+}
+
+// Chapter 5: "the small block fell inside the container during approximately 70% of all trials
+// with containers". Round robin over the ch5 containers, one trial each per pass.
+TEST(Behaviours, Chapter5DropLandsInsideAnUprightContainerAboutSeventyPercent) {
+  const char* env = std::getenv("GROUNDED_HAL_DROP_TRIALS");  // more trials when measuring by hand
+  const int trials = env ? std::atoi(env) : 10;
+  const char* names[] = {"red_bucket", "green_bucket", "purple_bucket", "wicker_basket", "metal_trash_can",
+                         "flower_pot", "styrofoam_bucket", "potpourri_basket", "car_trash_can", "bed_riser"};
+  int inside = 0, grasped = 0;
+  for (int i = 0; i < trials; ++i) {
+    Trial t(names[i % 10], 100 + i);
+    const double width = std::max(t.spec.top.x(), t.spec.profile == sim::Profile::Rectangular ? t.spec.top.y() : 0.0);
+    if (!grasp_block(*t.robot, t.block_mark()).grasped) continue;
+    ++grasped;
+    position_above(*t.robot, t.object_mark(), DropPointDistribution::ch5(width), PositionAboveOptions{.seed = 7u + i});
+    drop_block(*t.robot);
+    inside += t.world.block_inside(t.experimenter.object_id(), t.experimenter.block_id()) ? 1 : 0;
+  }
+  const double rate = static_cast<double>(inside) / trials;
+  std::printf("ch5 drop: %d of %d trials inside (%d grasped), rate %.2f\n", inside, trials, grasped, rate);
+  EXPECT_EQ(grasped, trials);
+  EXPECT_GE(rate, 0.5);
+  EXPECT_LE(rate, 0.9);
+}
+
+}  // namespace
+}  // namespace grounded::hal
+
+namespace grounded::hal {
+namespace {
+
+// Chapter 5's object behaviours on a rim-grasped bucket (the sim needs the grasp assist for it).
+TEST(Behaviours, GraspObjectMoveShakeFlipAndDropObject) {
+  Trial t("red_bucket", 5, /*assist=*/true);
+  const GraspResult g = grasp_object(*t.robot, t.object_mark(), t.spec.top.x(), t.spec.height);
+  ASSERT_TRUE(g.grasped);
+  EXPECT_GT(t.object().z(), 0.10) << "the bucket was not lifted";
+  const Eigen::Vector3d before = t.object();
+  const BehaviourSpan m = move_right(*t.robot);
+  EXPECT_EQ(m.end_ns - m.start_ns, 3'000'000'000);
+  EXPECT_NEAR(t.object().y() - before.y(), -0.20, 0.03);
+  const BehaviourSpan s = shake(*t.robot);
+  EXPECT_EQ(s.end_ns - s.start_ns, 4'000'000'000);
+  EXPECT_GT(t.object().z(), 0.10) << "dropped while shaking";
+  const Eigen::Matrix3d upright = t.world.pose(t.experimenter.object_id()).linear();
+  flip(*t.robot);
+  const Eigen::Matrix3d flipped = t.world.pose(t.experimenter.object_id()).linear();
+  // The bucket's axis turned by a large angle.
+  EXPECT_LT(upright.col(2).dot(flipped.col(2)), std::cos(0.8));
+  const double held_z = t.object().z();
+  const BehaviourSpan d = drop_object(*t.robot);
+  EXPECT_EQ(d.end_ns - d.start_ns, 1'000'000'000);
+  EXPECT_FALSE(t.robot->hand().grasp_succeeded());
+  EXPECT_LT(t.object().z(), held_z - 0.05) << "not dropped";
+}
+
+// Same seeds, same calls: the same world, bit for bit, after a whole behaviour sequence.
+TEST(Behaviours, SequenceIsDeterministicForASeed) {
+  auto run = [](std::uint64_t seed) {
+    Trial t("green_bucket", seed);
+    grasp_block(*t.robot, t.block_mark());
+    position_above(*t.robot, t.object_mark(), DropPointDistribution::ch4(), PositionAboveOptions{.seed = seed});
+    drop_block(*t.robot, DropBlockOptions{.settle_s = 0.5});
+    double sum = 0;
+    for (const ProprioSample& p : t.robot->proprioception().drain()) sum += p.q.sum() + p.tau.sum();
+    return std::make_pair(t.world.state_hash(), sum);
+  };
+  const auto a = run(3), b = run(3), c = run(4);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_NE(a.first, c.first);
+}
+
+}  // namespace
+}  // namespace grounded::hal
