@@ -1,0 +1,42 @@
+// learn.Knn: k-nearest-neighbour labels of the `queries` rows from the
+// labelled `train` rows (nodes/learn/knn.h), at end of stream.
+#include "engine/registry.h"
+#include "nodes/data/signals_node_util.h"
+#include "nodes/learn/knn.h"
+
+namespace grounded::learn {
+
+class KnnNode : public Node {
+ public:
+  static Contract contract() {
+    return Contract("learn.Knn", "k-NN classification (Euclidean; ties: lower training row, then smaller label)")
+        .input("train", "Matrix", "training rows; packets are stacked")
+        .input("train_labels", "Any", "a label per training row: Labels (matched by item) or a one-column Matrix")
+        .input("queries", "Matrix", "rows to classify")
+        .output("labels", "Labels", "predicted label per query row, items named as the queries")
+        .param_int("k", 3, "neighbours that vote", 1, 1e9);
+  }
+
+  Status process(Context& ctx) override {
+    const std::string err = in_.add(ctx);
+    return err.empty() ? Status() : node_error(ctx, err);
+  }
+
+  Status close(Context& ctx) override {
+    if (!in_.complete()) return node_error(ctx, "no training rows or no query rows arrived");
+    return data::guarded(ctx, "", [&]() -> Status {
+      const std::vector<int> labels = in_.labels.for_rows(in_.train.names());
+      ctx.emit("labels",
+               data::Labels{in_.queries.names(),
+                            knn_predict(in_.train.values(), labels, in_.queries.values(), ctx.param<int>("k"))},
+               nullptr);
+      return {};
+    });
+  }
+
+ private:
+  data::LabelledRows in_;
+};
+GROUNDED_REGISTER_NODE(KnnNode);
+
+}  // namespace grounded::learn

@@ -1,0 +1,62 @@
+// learn.SparseCoding: learns sparse-coding bases on the `train` rows (Lee et
+// al. 2007, nodes/learn/sparse_coding.h) and labels each `queries` row by the
+// training row nearest in weight space (thesis §4.2.6), at end of stream.
+#include "engine/registry.h"
+#include "nodes/data/signals_node_util.h"
+#include "nodes/learn/sparse_coding.h"
+
+namespace grounded::learn {
+
+class SparseCodingNode : public Node {
+ public:
+  static Contract contract() {
+    return Contract("learn.SparseCoding",
+                    "Sparse coding (feature-sign search + Lagrange-dual bases), then 1-NN on the weights")
+        .input("train", "Matrix", "training rows (e.g. flattened depth images); packets are stacked")
+        .input("train_labels", "Any", "a label per training row: Labels (matched by item) or a one-column Matrix")
+        .input("queries", "Matrix", "rows to classify")
+        .output("labels", "Labels", "label of the nearest training row in weight space, per query")
+        .output("weights", "Matrix", "sparse weights of the training rows, columns w1..wn")
+        .output("query_weights", "Matrix", "sparse weights of the query rows")
+        .param_int("bases", 2, "number of basis vectors n (thesis: 2)", 1, 1e6)
+        .param_float("gamma", 0.4, "L1 weight gamma", 0.0)
+        .param_float("basis_norm", 1.0, "bound c on each squared basis norm", 0.0)
+        .param_int("iterations", 100, "alternations of the weight and basis steps", 1, 1e6)
+        .param_int("seed", -1, "initial bases; -1 derives it from the graph seed", -1, 9.0e18);
+  }
+
+  Status process(Context& ctx) override {
+    const std::string err = in_.add(ctx);
+    return err.empty() ? Status() : node_error(ctx, err);
+  }
+
+  Status close(Context& ctx) override {
+    if (!in_.complete()) return node_error(ctx, "no training rows or no query rows arrived");
+    SparseCodingOptions o;
+    o.bases = ctx.param<int>("bases");
+    o.gamma = ctx.param<double>("gamma");
+    o.basis_norm = ctx.param<double>("basis_norm");
+    o.iterations = ctx.param<int>("iterations");
+    o.seed = data::seed_param(ctx);
+    return data::guarded(ctx, "", [&]() -> Status {
+      const std::vector<int> labels = in_.labels.for_rows(in_.train.names());
+      const SparseCodingModel model = train_sparse_coding(in_.train.values(), o);
+      std::vector<std::string> columns;
+      for (int k = 0; k < o.bases; ++k) columns.push_back("w" + std::to_string(k + 1));
+      const Eigen::MatrixXd qw = sparse_encode(model.bases, in_.queries.values(), o.gamma);
+      ctx.result() = {{"objective", model.objective}, {"iterations", model.iterations}};
+      ctx.emit("labels",
+               data::Labels{in_.queries.names(), sparse_coding_classify(model, labels, in_.queries.values(), o.gamma)},
+               nullptr);
+      ctx.emit("weights", data::Table{model.weights, columns, in_.train.names()}, nullptr);
+      ctx.emit("query_weights", data::Table{qw, columns, in_.queries.names()}, nullptr);
+      return {};
+    });
+  }
+
+ private:
+  data::LabelledRows in_;
+};
+GROUNDED_REGISTER_NODE(SparseCodingNode);
+
+}  // namespace grounded::learn
