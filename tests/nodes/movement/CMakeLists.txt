@@ -1,4 +1,10 @@
 file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# Node-adapter tests run graphs: own executable, linking the engine and nodes.
+file(GLOB node_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_node_test.cc)
+list(FILTER tests EXCLUDE REGEX "_node_test\\.cc$")
 if(tests)
   grounded_add_test(test_nodes_movement SOURCES ${tests} LIBS grounded_movement LABELS unit)
+endif()
+if(node_tests)
+  grounded_add_test(test_nodes_movement_graph SOURCES ${node_tests} LIBS grounded_nodes grounded_engine LABELS graph)
 endif()
