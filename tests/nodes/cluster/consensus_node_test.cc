@@ -45,7 +45,14 @@ TEST(ConsensusNode, AgreeingLabellingsGiveTheirPartitionWithAnmiOne) {
   EXPECT_EQ(r["anmi"]["columns"], nlohmann::json::parse(R"(["k=2","k=3"])"));
   EXPECT_DOUBLE_EQ(r["anmi"]["values"][0][0].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(r["anmi"]["values"][1][0].get<double>(), 1.0);
-  for (int m : {0, 1}) EXPECT_LT(r["anmi"]["values"][m][1].get<double>(), 1.0);  // 3 parts of 2 true clusters
+  // Candidates are tried k-major, methods in the given order; the table holds their ANMI.
+  const auto& c = r["consensus"]["candidates"];
+  const std::vector<std::pair<std::string, int>> order = {{"cspa", 2}, {"mcla", 2}, {"cspa", 3}, {"mcla", 3}};
+  for (size_t i = 0; i < order.size(); ++i) {
+    EXPECT_EQ(c[i]["method"], order[i].first);
+    EXPECT_EQ(c[i]["k"], order[i].second);
+    EXPECT_EQ(r["anmi"]["values"][i % 2][i / 2], c[i]["anmi"]);
+  }
 }
 
 TEST(ConsensusNode, NamesTheNonIntegerCell) {

@@ -128,5 +128,31 @@ TEST(NmiNode, AgainstAnotherLabellingWithAMissingItem) {
   EXPECT_DOUBLE_EQ(r["ari"].get<double>(), 1.0);
 }
 
+// The example graphs of graphs/examples run on their small CSVs.
+RunOutcome run_example(const std::string& name) {
+  RunRequest req;
+  req.graph_path = std::string(GROUNDED_SOURCE_DIR) + "/graphs/examples/" + name + ".yaml";
+  req.output_dir = std::filesystem::path(GROUNDED_BINARY_DIR) / "test-tmp" / "nodes" / ("example_" + name);
+  std::filesystem::remove_all(req.output_dir);
+  return run_graph_file(req);
+}
+
+TEST(ExampleGraphs, RunOnTheirCsvData) {
+  const auto ncut = run_example("ncut_csv");
+  ASSERT_TRUE(ncut.ok()) << failure_text(ncut);
+  EXPECT_EQ(results(ncut)["ncut"]["k"], 2);
+  const auto consensus = run_example("consensus_csv");
+  ASSERT_TRUE(consensus.ok()) << failure_text(consensus);
+  EXPECT_GE(results(consensus)["consensus"]["clusters"].get<int>(), 2);
+  const auto occurrence = run_example("occurrence_csv");
+  ASSERT_TRUE(occurrence.ok()) << failure_text(occurrence);
+  EXPECT_EQ(results(occurrence)["occurrence"]["objects"], 8);
+  const auto eval = run_example("evaluate_csv");
+  ASSERT_TRUE(eval.ok()) << failure_text(eval);
+  // example_labels.csv puts the pail (a container) with the non-containers.
+  EXPECT_EQ(results(eval)["information_gain"]["misclassified"][0]["item"], "pail");
+  EXPECT_EQ(results(eval)["information_gain"]["misclassified"].size(), 1u);
+}
+
 }  // namespace
 }  // namespace grounded
