@@ -6,27 +6,18 @@
 
 namespace grounded::hal {
 
-namespace {
-Eigen::Isometry3d grasp_target(const Eigen::Vector3d& p, double yaw) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = palm_down(yaw);
-  t.translation() = p;
-  return t;
-}
-}  // namespace
-
 GraspResult grasp_block(Robot& robot, const Eigen::Vector2d& block_xy, const GraspBlockOptions& o) {
   GraspResult r;
   r.span = {"grasp_block", robot.now_ns(), 0};
   Arm& arm = robot.arm();
   robot.hand().open();
-  arm.move_cartesian(grasp_target({block_xy.x(), block_xy.y(), o.approach_height}, o.yaw));
+  arm.move_cartesian(palm_down_at({block_xy.x(), block_xy.y(), o.approach_height}, o.yaw));
   robot.wait(o.approach_s);
-  arm.move_linear(grasp_target({block_xy.x(), block_xy.y(), o.grasp_height}, o.yaw), o.descend_s);
+  arm.move_linear(palm_down_at({block_xy.x(), block_xy.y(), o.grasp_height}, o.yaw), o.descend_s);
   robot.wait(o.descend_s);
   robot.hand().grasp(o.force_limit_n);
   robot.wait(o.close_s);
-  arm.move_linear(grasp_target({block_xy.x(), block_xy.y(), o.lift_height}, o.yaw), o.lift_s);
+  arm.move_linear(palm_down_at({block_xy.x(), block_xy.y(), o.lift_height}, o.yaw), o.lift_s);
   robot.wait(o.lift_s);
   r.grasped = robot.hand().grasp_succeeded();
   r.span.end_ns = robot.now_ns();
@@ -47,9 +38,9 @@ PositionResult position_above(Robot& robot, const Eigen::Vector2d& object_xy, co
   // Rise first (a third of the time), then across: the block never sweeps low over the object.
   const double rise_s = o.move_s / 3;
   const Eigen::Vector3d here = now.translation();
-  arm.move_linear(grasp_target({here.x(), here.y(), std::max(here.z(), o.drop_height)}, yaw), rise_s);
+  arm.move_linear(palm_down_at({here.x(), here.y(), std::max(here.z(), o.drop_height)}, yaw), rise_s);
   robot.wait(rise_s);
-  arm.move_linear(grasp_target({r.drop_point.x(), r.drop_point.y(), o.drop_height}, yaw), o.move_s - rise_s);
+  arm.move_linear(palm_down_at({r.drop_point.x(), r.drop_point.y(), o.drop_height}, yaw), o.move_s - rise_s);
   robot.wait(o.move_s - rise_s);
   r.span.end_ns = robot.now_ns();
   return r;

@@ -5,15 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "hal/behaviours/push_wave.h"
+
 namespace grounded::hal {
 
 namespace {
-Eigen::Isometry3d at(const Eigen::Vector3d& p, double yaw) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = palm_down(yaw);
-  t.translation() = p;
-  return t;
-}
 void check_duration(double s, const char* what) {
   if (!std::isfinite(s) || s <= 0) throw std::invalid_argument(std::string(what) + ": duration_s must be > 0");
 }
@@ -28,13 +24,13 @@ GraspResult grasp_object(Robot& robot, const Eigen::Vector2d& object_xy, double 
   const double yaw = -M_PI / 2;  // closing direction along -y: F3 outside the right-hand wall
   const Eigen::Vector3d grasp(object_xy.x(), object_xy.y() - (0.5 * top_width_m - o.rim_inset), height_m + o.grasp_above_rim);
   robot.hand().open();
-  robot.arm().move_cartesian(at(grasp + Eigen::Vector3d(0, 0, o.approach_above), yaw));
+  robot.arm().move_cartesian(palm_down_at(grasp + Eigen::Vector3d(0, 0, o.approach_above), yaw));
   robot.wait(o.approach_s);
-  robot.arm().move_linear(at(grasp, yaw), o.descend_s);
+  robot.arm().move_linear(palm_down_at(grasp, yaw), o.descend_s);
   robot.wait(o.descend_s);
   robot.hand().grasp(o.force_limit_n);
   robot.wait(o.close_s);
-  robot.arm().move_linear(at(grasp + Eigen::Vector3d(0, 0, o.lift), yaw), o.lift_s);
+  robot.arm().move_linear(palm_down_at(grasp + Eigen::Vector3d(0, 0, o.lift), yaw), o.lift_s);
   robot.wait(o.lift_s);
   r.grasped = robot.hand().grasp_succeeded();
   r.span.end_ns = robot.now_ns();
@@ -55,19 +51,10 @@ BehaviourSpan move_right(Robot& robot, const MoveRightOptions& o) {
 BehaviourSpan shake(Robot& robot, const ShakeOptions& o) {
   check_duration(o.duration_s, "shake");
   BehaviourSpan s{"shake", robot.now_ns(), 0};
-  Arm& arm = robot.arm();
-  const Eigen::VectorXd held = arm.joint_state().q;
-  const double speed = arm.limits().max_velocity.minCoeff();
-  const int n = static_cast<int>(std::lround(o.duration_s / o.command_period_s));
-  for (int k = 1; k <= n; ++k) {
-    const double phase = std::sin(2 * M_PI * o.frequency_hz * k * o.command_period_s);
-    Eigen::VectorXd q = held;
-    q[0] += o.shoulder_amplitude * phase;
-    q[5] += o.wrist_amplitude * phase;
-    arm.move_joints(q, speed);
-    robot.wait(o.command_period_s);
-  }
-  arm.move_joints(held, 1.0);  // n periods end at phase 0: back where it started
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(robot.arm().dof());
+  a[0] = o.shoulder_amplitude;
+  a[5] = o.wrist_amplitude;
+  oscillate(robot, a, o.frequency_hz, o.duration_s, o.command_period_s);
   s.end_ns = robot.now_ns();
   return s;
 }

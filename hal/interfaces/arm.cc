@@ -18,6 +18,13 @@ Eigen::Matrix3d palm_down(double yaw) {
   return r;
 }
 
+Eigen::Isometry3d palm_down_at(const Eigen::Vector3d& p, double yaw) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = palm_down(yaw);
+  t.translation() = p;
+  return t;
+}
+
 Arm::Arm(JointLimits limits) : checker_(std::move(limits)) {}
 
 void Arm::move_joints(const Eigen::VectorXd& q, double max_speed) {

@@ -25,6 +25,8 @@ struct JointState {
 // A palm-down orientation (palm normal = world -z) with the fingers' closing direction (palm y,
 // the F3 side) along yaw.
 Eigen::Matrix3d palm_down(double yaw);
+// The grasp-point pose at `p` (world, m) with palm_down(yaw): the target of a palm-down move.
+Eigen::Isometry3d palm_down_at(const Eigen::Vector3d& p, double yaw);
 
 class Arm {
  public:
