@@ -129,6 +129,21 @@ TEST(Behaviours, GraspObjectMoveShakeFlipAndDropObject) {
   EXPECT_LT(t.object().z(), held_z - 0.05) << "not dropped";
 }
 
+// The grasp-success report agrees with the ground truth: a rim grasp without the grasp assist
+// (whatever the sim makes of it), and a grasp where the object is not (the experimenter's mark is
+// 25 cm off), which must be reported as failed so that the protocol repeats the trial.
+TEST(Behaviours, GraspObjectReportsWhetherItHoldsTheObject) {
+  {
+    Trial t("red_bucket", 5, /*assist=*/false);
+    const GraspResult g = grasp_object(*t.robot, t.object_mark(), t.spec.top.x(), t.spec.height);
+    EXPECT_EQ(g.grasped, t.object().z() > 0.05);
+  }
+  Trial t("red_bucket", 5, /*assist=*/true);
+  const GraspResult g = grasp_object(*t.robot, t.object_mark() + Eigen::Vector2d(-0.25, 0), t.spec.top.x(), t.spec.height);
+  EXPECT_FALSE(g.grasped);
+  EXPECT_LT(t.object().z(), 0.02);
+}
+
 // Same seeds, same calls: the same world, bit for bit, after a whole behaviour sequence.
 TEST(Behaviours, SequenceIsDeterministicForASeed) {
   auto run = [](std::uint64_t seed) {
