@@ -175,6 +175,8 @@ TEST(Behaviours, PushMovesTheObjectTenCentimetresTowardSelfOrRight) {
     push(*t.robot, t.object_mark(), t.spec.top.x(), d);
     const Eigen::Vector2d moved = (t.object() - before).head<2>();
     const Eigen::Vector2d dir = d == PushDirection::TowardSelf ? Eigen::Vector2d(-1, 0) : Eigen::Vector2d(0, -1);
+    std::printf("push %s: object moved (%.3f, %.3f) m\n", d == PushDirection::TowardSelf ? "toward self" : "toward right",
+                moved.x(), moved.y());
     EXPECT_NEAR(moved.dot(dir), 0.10, 0.03) << "direction " << static_cast<int>(d) << ": moved " << moved.transpose();
     EXPECT_LT(std::abs(moved.x() * dir.y() - moved.y() * dir.x()), 0.03);
   }
