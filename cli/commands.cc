@@ -39,8 +39,9 @@ void print(const Diagnostics& d) { std::cerr << d.to_string(); }
 
 void Commands::add_to(CLI::App& app) {
   auto add_graph_options = [&](CLI::App* sub) {
-    sub->add_option("--set", sets, "override a graph param: name=value (repeatable)");
-    sub->add_option("--plugin", plugins, "load node types from a shared library (repeatable)");
+    // One value per occurrence, so `--plugin lib.so GRAPH` leaves GRAPH alone.
+    sub->add_option("--set", sets, "override a graph param: name=value (repeatable)")->allow_extra_args(false);
+    sub->add_option("--plugin", plugins, "load node types from a shared library (repeatable)")->allow_extra_args(false);
     sub->add_option("--seed", seed, "graph seed (also sets the param 'seed' if the graph has one)");
   };
 
@@ -73,7 +74,8 @@ void Commands::add_to(CLI::App& app) {
   auto* nodes_cmd = app.add_subcommand("nodes", "list node types, or describe one");
   nodes_cmd->add_option("--describe", describe, "node type to describe");
   nodes_cmd->add_flag("--json", json, "machine-readable description");
-  nodes_cmd->add_option("--plugin", plugins, "load node types from a shared library (repeatable)");
+  nodes_cmd->add_option("--plugin", plugins, "load node types from a shared library (repeatable)")
+      ->allow_extra_args(false);
   nodes_cmd->callback([this] { nodes(); });
 
   auto* dot_cmd = app.add_subcommand("dot", "print the expanded graph as Graphviz DOT");

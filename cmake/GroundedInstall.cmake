@@ -5,6 +5,9 @@ include(CMakePackageConfigHelpers)
 install(TARGETS grounded_engine EXPORT groundedTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/grounded)
+# The plain data types (Matrix, Labels, ...) as a header-only target.
+set_target_properties(grounded_data PROPERTIES EXPORT_NAME data)
+install(TARGETS grounded_data EXPORT groundedTargets)
 install(TARGETS grounded RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS grounded_nodes LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/grounded/engine

@@ -1,10 +1,13 @@
 #include "engine/thread_pool.h"
 
+#include <exception>
+
 namespace grounded {
 
 struct ThreadPool::Batch {
   const std::function<void(size_t)>* job;
-  size_t remaining;  // guarded by the pool mutex
+  size_t remaining;          // guarded by the pool mutex
+  std::exception_ptr error;  // the first exception a job threw (guarded too)
 };
 
 ThreadPool::ThreadPool(int threads) : threads_(threads < 1 ? 1 : threads) {
@@ -25,8 +28,14 @@ bool ThreadPool::run_one(std::unique_lock<std::mutex>& lock) {
   Item item = std::move(queue_.front());
   queue_.pop_front();
   lock.unlock();
-  (*item.batch->job)(item.index);
+  std::exception_ptr error;
+  try {
+    (*item.batch->job)(item.index);
+  } catch (...) {
+    error = std::current_exception();
+  }
   lock.lock();
+  if (error && !item.batch->error) item.batch->error = error;
   if (--item.batch->remaining == 0) cv_.notify_all();
   return true;
 }
@@ -46,13 +55,14 @@ void ThreadPool::run(size_t n, const std::function<void(size_t)>& job) {
     for (size_t i = 0; i < n; ++i) job(i);
     return;
   }
-  auto batch = std::make_shared<Batch>(Batch{&job, n});
+  auto batch = std::make_shared<Batch>(Batch{&job, n, nullptr});
   std::unique_lock<std::mutex> lock(mutex_);
   for (size_t i = 0; i < n; ++i) queue_.push_back({batch, i});
   cv_.notify_all();
   while (batch->remaining > 0) {
     if (!run_one(lock)) cv_.wait(lock);
   }
+  if (batch->error) std::rethrow_exception(batch->error);
 }
 
 }  // namespace grounded

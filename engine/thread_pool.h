@@ -3,7 +3,8 @@
 // when all are done. A job may itself call run() (nested parallelism): a
 // waiting thread keeps executing queued jobs, so nesting cannot deadlock.
 // Which thread runs which index is unspecified; callers get determinism by
-// making each index write only its own outputs.
+// making each index write only its own outputs. If jobs throw, every job
+// still runs to completion and run() rethrows the first exception caught.
 #pragma once
 
 #include <atomic>

@@ -10,4 +10,4 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(grounded 0.1 REQUIRED)
 
 add_library(scale_nodes MODULE scale_node.cc)
-target_link_libraries(scale_nodes PRIVATE grounded::engine)
+target_link_libraries(scale_nodes PRIVATE grounded::engine grounded::data)

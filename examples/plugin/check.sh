@@ -4,7 +4,8 @@
 # Usage: check.sh BUILD_DIR WORK_DIR
 set -euo pipefail
 build="$1"
-work="$2"
+mkdir -p "$2"
+work="$(cd "$2" && pwd)"
 here="$(cd "$(dirname "$0")" && pwd)"
 rm -rf "$work"
 cmake --install "$build" --prefix "$work/prefix" >/dev/null

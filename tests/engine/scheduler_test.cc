@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <stdexcept>
+
 #include "engine/scheduler.h"
+#include "engine/thread_pool.h"
 #include "tests/engine/test_util.h"
 
 namespace grounded {
@@ -89,6 +93,18 @@ nodes:
   EXPECT_NE(out.status.error().message().find("timestamps on a stream must increase"), std::string::npos);
 }
 
+TEST(Scheduler, SourceThatNeverProducesIsReportedNotHung) {
+  const auto out = run("idle", R"(
+graph: idle
+nodes:
+  - {id: quiet, type: test.Idle, outputs: {out: x}}
+  - {id: sink, type: test.Sink, inputs: {in: x}}
+)");
+  ASSERT_FALSE(out.status);
+  EXPECT_NE(out.status.error().message().find("source node 'quiet' (test.Idle) made no progress"), std::string::npos)
+      << out.status.error().message();
+}
+
 TEST(Scheduler, BackPressureKeepsQueuesBounded) {
   // A source that emits 50 packets per call into a chain: the scheduler must
   // not let it run ahead unboundedly; the observable contract is that the
@@ -170,6 +186,31 @@ nodes:
   ASSERT_TRUE(out.ok()) << out.diagnostics.to_string();
   EXPECT_EQ(out.results_json["results"]["sink"].size(), 7u);
   EXPECT_EQ(out.results_json["provenance"]["params"]["n"], 7);
+}
+
+}  // namespace
+}  // namespace grounded
+
+namespace grounded {
+namespace {
+
+TEST(ThreadPool, RunsEveryIndexOnceAndNestsWithoutDeadlock) {
+  for (int threads : {1, 2, 4}) {
+    ThreadPool pool(threads);
+    std::vector<std::atomic<int>> hits(64);
+    pool.run(8, [&](size_t outer) {
+      pool.run(8, [&](size_t inner) { hits[outer * 8 + inner]++; });
+    });
+    for (auto& h : hits) EXPECT_EQ(h.load(), 1);
+  }
+}
+
+TEST(ThreadPool, AnExceptionInAJobReachesTheCaller) {
+  ThreadPool pool(2);
+  EXPECT_THROW(pool.run(16, [](size_t i) {
+                 if (i == 5) throw std::invalid_argument("job 5");
+               }),
+               std::invalid_argument);
 }
 
 }  // namespace

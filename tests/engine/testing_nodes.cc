@@ -172,6 +172,14 @@ class Backwards : public Node {
 };
 GROUNDED_REGISTER_NODE(Backwards);
 
+// A source that never emits and never stops: the engine must not hang on it.
+class Idle : public Node {
+ public:
+  static Contract contract() { return Contract("test.Idle", "produces nothing, forever").output("out", "Int64", "nothing"); }
+  Status process(Context&) override { return {}; }
+};
+GROUNDED_REGISTER_NODE(Idle);
+
 class TruthSource : public Node {
  public:
   static Contract contract() {
