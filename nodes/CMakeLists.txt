@@ -7,5 +7,7 @@ get_property(node_sources GLOBAL PROPERTY GROUNDED_NODE_SOURCES)
 get_property(node_families GLOBAL PROPERTY GROUNDED_NODE_FAMILIES)
 add_library(grounded_nodes SHARED ${node_sources} ${CMAKE_CURRENT_SOURCE_DIR}/nodes_anchor.cc)
 add_library(grounded::nodes ALIAS grounded_nodes)
-target_link_libraries(grounded_nodes PUBLIC grounded_engine ${node_families})
+target_link_libraries(grounded_nodes PUBLIC grounded_engine ${node_families}
+  # nodes/data/image_types_node.cc registers the OpenCV image types.
+  PRIVATE grounded_opencv_core)
 set_target_properties(grounded_nodes PROPERTIES OUTPUT_NAME grounded_nodes)
