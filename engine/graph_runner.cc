@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <map>
@@ -116,9 +118,13 @@ Status prepare_replay(const std::string& log_path, const ValidatedGraph& g, RunO
   return {};
 }
 
-void write_results(const fs::path& dir, const json& results) {
-  std::ofstream out(dir / "results.json", std::ios::binary);
+Status write_results(const fs::path& dir, const json& results) {
+  const fs::path path = dir / "results.json";
+  std::ofstream out(path, std::ios::binary);
   out << results.dump(2) << "\n";
+  out.close();
+  if (!out) return Error("cannot write " + path.string() + ": " + std::strerror(errno));
+  return {};
 }
 
 }  // namespace
@@ -223,7 +229,9 @@ RunOutcome run_graph_file(const RunRequest& request) {
   if (request.record_path) provenance["recorded_to"] = *request.record_path;
   outcome.results_json = {{"graph", graph.spec.name}, {"results", report.results}, {"provenance", provenance}};
   if (!outcome.status) outcome.results_json["error"] = outcome.status.error().message();
-  write_results(outcome.output_dir, outcome.results_json);
+  // A run whose results cannot be saved has failed, whatever it computed.
+  Status saved = write_results(outcome.output_dir, outcome.results_json);
+  if (outcome.status && !saved) outcome.status = saved;
   return outcome;
 }
 
