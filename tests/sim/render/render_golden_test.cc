@@ -1,0 +1,99 @@
+// The renderer's exact output, pinned: every speed-up of sim/render must leave these bytes alone
+// (issue 5, "make the simulation fast enough, honestly"). The hashes were recorded from the
+// rasteriser of commit 169a281 (scalar span loops, full-size depth then subsampled) on Debian 12,
+// g++ 12, x86-64; a change that moves pixels on purpose must say so in its commit and re-record
+// them (the failure message prints the new value). Each case covers one path: ZCam one-pass
+// (stride 2) and two-pass (other sizes), colour cameras, body ids, linear colour, the finest level
+// of detail, near-plane clipping and image widths that are not a multiple of the SIMD width.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+
+#include "sim/render/cameras.h"
+#include "sim/render/demo_scene.h"
+#include "sim/render/rasterizer.h"
+
+namespace grounded::sim {
+namespace {
+
+// FNV-1a over the image bytes, rows in order, with type and size mixed in.
+std::uint64_t hash_of(const cv::Mat& m, std::uint64_t h = 1469598103934665603ULL) {
+  const auto mix = [&h](const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  };
+  const int header[3] = {m.rows, m.cols, m.type()};
+  mix(header, sizeof header);
+  for (int r = 0; r < m.rows; ++r) mix(m.ptr(r), m.cols * m.elemSize());
+  return h;
+}
+
+TEST(RenderGolden, ZCamOnePassWithAndWithoutNoise) {
+  const SceneView scene = demo_tabletop_scene();
+  for (bool noise : {false, true}) {
+    ZCamOptions o;
+    o.add_noise = noise;
+    o.seed = 5;
+    ZCam cam(o);
+    const RgbdFrame f = cam.capture(scene, demo_head_camera_pose(), 3);
+    const std::uint64_t h = hash_of(f.depth, hash_of(f.colour));
+    EXPECT_EQ(h, noise ? 0x629327d25c63ae01ULL : 0x1def883b8e17df89ULL) << std::hex << "noise " << noise << ": 0x" << h;
+  }
+}
+
+TEST(RenderGolden, ZCamTwoPassAtAnotherDepthSize) {
+  ZCamOptions o;
+  o.depth_width = 300, o.depth_height = 200;  // not a divisor of 640x480: a separate depth pass
+  o.seed = 11;
+  ZCam cam(o);
+  const RgbdFrame f = cam.capture(demo_tabletop_scene(), demo_head_camera_pose(), 7);
+  const std::uint64_t h = hash_of(f.depth, hash_of(f.colour));
+  EXPECT_EQ(h, 0x36401f1c706327c6ULL) << std::hex << "0x" << h;
+}
+
+TEST(RenderGolden, HeadColourCameras) {
+  const SceneView scene = demo_tabletop_scene();
+  ColourCameraOptions o;
+  o.seed = 21;
+  ColourCamera cam(o);
+  const Eigen::Isometry3d left = look_at({-0.06, 0.05, 1.45}, {0.55, -0.1, 0.75});
+  const std::uint64_t h = hash_of(cam.capture(scene, left, 2), hash_of(cam.capture(scene, demo_head_camera_pose(), 1)));
+  EXPECT_EQ(h, 0xf92389d81764405bULL) << std::hex << "0x" << h;
+}
+
+TEST(RenderGolden, AllOutputsLinearFinestDetailOddSize) {
+  // A camera low over the table, close to the bucket: the table and walls cross the near plane.
+  CameraModel cam;
+  cam.width = 333, cam.height = 251, cam.fx = 300, cam.fy = 310, cam.cx = 160.25, cam.cy = 130.5;
+  cam.world_from_camera = look_at({0.25, -0.02, 0.80}, {0.6, 0.1, 0.74});
+  RenderOptions ro;
+  ro.body_ids = true;
+  ro.srgb = false;
+  ro.lod_pixels_per_segment = 0;
+  ro.light_scale = 1.1f;
+  ro.ambient_scale = 0.9f;
+  Rasterizer r;
+  const RenderedImages img = r.render(demo_tabletop_scene(), cam, ro);
+  // The view is not trivial: the table (clipped at the near plane) and the bucket are both in it.
+  EXPECT_GT(cv::countNonZero(img.body_id == kDemoTable), 1000);
+  EXPECT_GT(cv::countNonZero(img.body_id == kDemoBucket), 1000);
+  EXPECT_GT(r.last_stats().triangles_drawn, 500);
+  const std::uint64_t h = hash_of(img.body_id, hash_of(img.depth, hash_of(img.colour)));
+  EXPECT_EQ(h, 0x7e4d2d73afdf6701ULL) << std::hex << "0x" << h;
+}
+
+TEST(RenderGolden, DepthOnlyAndIdsOnlyPasses) {
+  CameraModel cam;
+  cam.width = 317, cam.height = 239, cam.fx = cam.fy = 262.5, cam.cx = 158.5, cam.cy = 119.5;
+  cam.world_from_camera = demo_head_camera_pose();
+  Rasterizer r;
+  RenderOptions depth_only;
+  depth_only.colour = false;
+  const std::uint64_t h = hash_of(render_body_ids(r, demo_tabletop_scene(), cam),
+                                  hash_of(r.render(demo_tabletop_scene(), cam, depth_only).depth));
+  EXPECT_EQ(h, 0xd44c72aef4af62c0ULL) << std::hex << "0x" << h;
+}
+
+}  // namespace
+}  // namespace grounded::sim
