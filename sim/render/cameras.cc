@@ -102,15 +102,11 @@ RgbdFrame ZCam::capture(const SceneView& scene, const Eigen::Isometry3d& pose, s
   }
   cv::Mat clean;
   if (const int k = depth_stride()) {
-    // One pass: the depth image is the colour pass's depth at every k-th pixel.
+    // One pass: the depth image is the colour pass's z-buffer at every k-th pixel.
+    ro.depth_stride = k;
     RenderedImages img = rasterizer_.render(scene, colour_cam, ro);
     out.colour = img.colour;
-    clean.create(options_.depth_height, options_.depth_width, CV_32F);
-    for (int r = 0; r < clean.rows; ++r) {
-      const float* src = img.depth.ptr<float>(k * r);
-      float* dst = clean.ptr<float>(r);
-      for (int c = 0; c < clean.cols; ++c) dst[c] = src[k * c];
-    }
+    clean = img.depth;
   } else {
     ro.depth = false;
     out.colour = rasterizer_.render(scene, colour_cam, ro).colour;
@@ -120,11 +116,9 @@ RgbdFrame ZCam::capture(const SceneView& scene, const Eigen::Isometry3d& pose, s
   }
   if (options_.add_noise) {
     colour_noise_.apply(out.colour, frame);
-    out.depth = clean.clone();
-    depth_noise_.apply(clean, out.depth, frame);
-  } else {
-    out.depth = clean;
+    depth_noise_.apply(clean, clean, frame);  // in place: the edges are found before any pixel changes
   }
+  out.depth = clean;
   return out;
 }
 

@@ -2,11 +2,17 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace grounded::sim {
 namespace {
@@ -14,6 +20,7 @@ namespace {
 constexpr int kSubpixelBits = 8;  // vertex positions snap to 1/256 pixel
 constexpr std::int64_t kSubpixel = 1 << kSubpixelBits;
 constexpr double kGuardBandPx = 4096;  // triangles reaching beyond this are clipped in 3D first
+constexpr std::size_t kSpanPad = 4;      // buffer entries after the last row (fill_span's last group)
 
 std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
   std::int64_t q = n / d;
@@ -82,15 +89,62 @@ int clip_polygon(const Eigen::Vector3f* in, int count, const Plane& plane, Eigen
 
 using raster_detail::ScreenVertex;
 
-// Everything the span loop needs about one triangle's destination.
+// Everything the span loop needs about one triangle's destination: row-major buffers of
+// width x height (the colour is packed B | G << 8 | R << 16 and written out as BGR at the end).
 struct Target {
   int width, height;
   float* inverse_depth;
-  cv::Mat* colour;  // nullptr: depth only
-  cv::Mat* ids;     // nullptr: no mask
-  std::array<std::uint8_t, 3> bgr;
-  int body_id;
+  std::uint32_t* colour;  // nullptr: no colour
+  std::int32_t* ids;      // nullptr: no mask
+  std::uint32_t bgr;
+  std::int32_t body_id;
 };
+
+std::uint32_t pack_bgr(const std::array<std::uint8_t, 3>& bgr) {
+  return bgr[0] | (static_cast<std::uint32_t>(bgr[1]) << 8) | (static_cast<std::uint32_t>(bgr[2]) << 16);
+}
+
+// One span of a row, columns lo..hi: where w = base + gx * col is nearer than the z-buffer
+// (w > z, so the first-drawn surface wins ties), store w and the triangle's colour and id. The
+// SSE2 loop does exactly the scalar loop's float operations (a product, then a sum; the column
+// as an exact float), so both give the same bits. It runs whole groups of four with the lanes
+// past `hi` masked off (they store back what they loaded; the buffers have kSpanPad entries of
+// padding after the last row), and all selects are branch-free.
+template <bool kColour, bool kIds>
+inline void fill_span(float* z, std::uint32_t* c, std::int32_t* id, std::int64_t lo, std::int64_t hi, float base,
+                      float gx, std::uint32_t bgr, std::int32_t body) {
+#if defined(__SSE2__)
+  const __m128 vgx = _mm_set1_ps(gx), vbase = _mm_set1_ps(base), four = _mm_set1_ps(4.f);
+  const float c0 = static_cast<float>(lo);
+  __m128 vcol = _mm_setr_ps(c0, c0 + 1, c0 + 2, c0 + 3);  // exact: columns are < 2^24
+  const __m128 last = _mm_set1_ps(static_cast<float>(hi));
+  const __m128i vbgr = _mm_set1_epi32(static_cast<int>(bgr)), vid = _mm_set1_epi32(body);
+  for (std::int64_t col = lo; col <= hi; col += 4, vcol = _mm_add_ps(vcol, four)) {
+    const __m128 w = _mm_add_ps(vbase, _mm_mul_ps(vgx, vcol));
+    const __m128 old = _mm_loadu_ps(z + col);
+    const __m128 nearer = _mm_and_ps(_mm_cmpgt_ps(w, old), _mm_cmple_ps(vcol, last));
+    _mm_storeu_ps(z + col, _mm_or_ps(_mm_and_ps(nearer, w), _mm_andnot_ps(nearer, old)));
+    const __m128i mask = _mm_castps_si128(nearer);
+    if constexpr (kColour) {
+      auto* p = reinterpret_cast<__m128i*>(c + col);
+      _mm_storeu_si128(p, _mm_or_si128(_mm_and_si128(mask, vbgr), _mm_andnot_si128(mask, _mm_loadu_si128(p))));
+    }
+    if constexpr (kIds) {
+      auto* p = reinterpret_cast<__m128i*>(id + col);
+      _mm_storeu_si128(p, _mm_or_si128(_mm_and_si128(mask, vid), _mm_andnot_si128(mask, _mm_loadu_si128(p))));
+    }
+  }
+#else
+  for (std::int64_t col = lo; col <= hi; ++col) {
+    const float w = base + gx * static_cast<float>(col);
+    if (w > z[col]) {
+      z[col] = w;
+      if constexpr (kColour) c[col] = bgr;
+      if constexpr (kIds) id[col] = body;
+    }
+  }
+#endif
+}
 
 // floor(n / d) for d > 0 and |n| < 2^53, without an integer division: the truncated double
 // quotient is off by at most two, and the remainder checks correct it exactly.
@@ -115,13 +169,12 @@ struct FloorStepper {
     floor_div_rem(n0, d, q, r);
     floor_div_rem(s, d, sq, sr);
   }
-  void step() {
+  void step() {  // branch-free: the carry is as often taken as not
     q += sq;
     r += sr;
-    if (r >= d) {
-      r -= d;
-      ++q;
-    }
+    const std::int64_t carry = -static_cast<std::int64_t>(r >= d);
+    r -= d & carry;
+    q -= carry;
   }
 };
 
@@ -138,25 +191,9 @@ void draw_rows(FloorStepper* lower, FloorStepper* upper, std::int64_t row_begin,
     for (int k = 0; k < kUpper; ++k) upper[k].step();
     if (lo > hi) continue;
     const float base = static_cast<float>(g0 + gy * static_cast<double>(row));
-    float* z = t.inverse_depth + row * t.width;
-    std::uint8_t* c = kColour ? t.colour->ptr<std::uint8_t>(static_cast<int>(row)) : nullptr;
-    std::int32_t* id = kIds ? t.ids->ptr<std::int32_t>(static_cast<int>(row)) : nullptr;
-    if constexpr (!kColour && !kIds) {  // depth only: a branch-free max the compiler can vectorise
-      for (std::int64_t col = lo; col <= hi; ++col) z[col] = std::max(z[col], base + gx * static_cast<float>(col));
-      continue;
-    }
-    for (std::int64_t col = lo; col <= hi; ++col) {
-      const float w = base + gx * static_cast<float>(col);
-      if (w > z[col]) {
-        z[col] = w;
-        if constexpr (kColour) {
-          c[3 * col] = t.bgr[0];
-          c[3 * col + 1] = t.bgr[1];
-          c[3 * col + 2] = t.bgr[2];
-        }
-        if constexpr (kIds) id[col] = t.body_id;
-      }
-    }
+    const std::int64_t offset = row * t.width;
+    fill_span<kColour, kIds>(t.inverse_depth + offset, kColour ? t.colour + offset : nullptr,
+                             kIds ? t.ids + offset : nullptr, lo, hi, base, gx, t.bgr, t.body_id);
   }
 }
 
@@ -235,6 +272,68 @@ void draw_triangle(ScreenVertex v0, ScreenVertex v1, ScreenVertex v2, const Targ
 }
 
 using DrawFn = void (*)(ScreenVertex, ScreenVertex, ScreenVertex, const Target&);
+
+void fill_floats(float* p, std::size_t n, float v) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128 vv = _mm_set1_ps(v);
+  for (; i + 4 <= n; i += 4) _mm_storeu_ps(p + i, vv);
+#endif
+  for (; i < n; ++i) p[i] = v;
+}
+
+// Packed B | G << 8 | R << 16 pixels to 3-byte BGR, the background where nothing was drawn
+// (1/z still 1 / far_m): a 4-byte store per pixel whose fourth byte the next pixel overwrites;
+// the last pixel is stored in 3 bytes.
+void write_bgr(const std::uint32_t* packed, const float* inverse_depth, float far_inv, std::uint32_t background,
+               std::size_t n, std::uint8_t* bgr) {
+  static_assert(std::endian::native == std::endian::little, "write_bgr stores the packed bytes as they lie in memory");
+  const auto pixel = [&](std::size_t i) { return inverse_depth[i] > far_inv ? packed[i] : background; };
+  if (n == 0) return;
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  // Four pixels at a time: select, then pack 4 x 3 bytes into one 8-byte and one 4-byte store.
+  const __m128 far = _mm_set1_ps(far_inv);
+  const __m128i bg = _mm_set1_epi32(static_cast<int>(background));
+  for (; i + 4 <= n; i += 4) {
+    const __m128i drawn = _mm_castps_si128(_mm_cmpgt_ps(_mm_loadu_ps(inverse_depth + i), far));
+    const __m128i v = _mm_or_si128(_mm_and_si128(drawn, _mm_loadu_si128(reinterpret_cast<const __m128i*>(packed + i))),
+                                   _mm_andnot_si128(drawn, bg));
+    const auto lo = static_cast<std::uint64_t>(_mm_cvtsi128_si64(v));                       // p0 | p1 << 32
+    const auto hi = static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(v, v)));  // p2 | p3 << 32
+    const std::uint64_t first8 = (lo & 0xffffffu) | ((lo >> 32) << 24) | (hi << 48);
+    const auto last4 = static_cast<std::uint32_t>(((hi >> 16) & 0xffu) | ((hi >> 32) << 8));
+    std::memcpy(bgr + 3 * i, &first8, 8);
+    std::memcpy(bgr + 3 * i + 8, &last4, 4);
+  }
+#endif
+  for (; i + 1 < n; ++i) {
+    const std::uint32_t v = pixel(i);
+    std::memcpy(bgr + 3 * i, &v, 4);
+  }
+  if (i < n) {
+    const std::uint32_t v = pixel(n - 1);
+    std::memcpy(bgr + 3 * (n - 1), &v, 3);
+  }
+}
+
+// Depth in metres (0 = nothing nearer than far) at every k-th z-buffer entry of a row.
+void read_depth(const float* inverse_depth, int k, int n, float far_inv, float* depth) {
+  int c = 0;
+#if defined(__SSE2__)
+  if (k == 1) {  // the same correctly rounded division and compare as the scalar loop
+    const __m128 one = _mm_set1_ps(1.f), far = _mm_set1_ps(far_inv);
+    for (; c + 4 <= n; c += 4) {
+      const __m128 z = _mm_loadu_ps(inverse_depth + c);
+      _mm_storeu_ps(depth + c, _mm_and_ps(_mm_cmpgt_ps(z, far), _mm_div_ps(one, z)));
+    }
+  }
+#endif
+  for (; c < n; ++c) {
+    const float z = inverse_depth[static_cast<std::size_t>(k) * c];
+    depth[c] = z > far_inv ? 1.f / z : 0.f;
+  }
+}
 
 double bounding_radius(const Primitive& p) {
   switch (p.shape) {
@@ -317,19 +416,20 @@ RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam
     fail("render_options.light_scale/ambient_scale", "not finite");
   if (!(std::isfinite(options.lod_pixels_per_segment) && options.lod_pixels_per_segment >= 0))
     fail("render_options.lod_pixels_per_segment", "must be >= 0");
+  if (options.depth_stride < 1 || options.depth_stride > 64)
+    fail("render_options.depth_stride", "must be in 1..64, got " + std::to_string(options.depth_stride));
   stats_ = {};
   const int w = cam.width, h = cam.height;
+  const std::size_t pixels = static_cast<std::size_t>(w) * h;
   const float far_inv = static_cast<float>(1.0 / cam.far_m);
-  inverse_depth_.assign(static_cast<std::size_t>(w) * h, far_inv);  // farther than far_m never wins
+  // Only the z-buffer is cleared: a pixel was drawn this frame exactly when its 1/z exceeds
+  // 1 / far_m, so the colour buffer needs no clear (write_bgr puts the background elsewhere).
+  inverse_depth_.resize(pixels + kSpanPad);
+  fill_floats(inverse_depth_.data(), inverse_depth_.size(), far_inv);  // farther than far_m never wins
+  if (options.colour) colour_.resize(pixels + kSpanPad);
+  if (options.body_ids) ids_.assign(pixels + kSpanPad, -1);
 
   RenderedImages out;
-  if (options.colour) {
-    const Eigen::Vector3f& bg = scene.background_rgb;
-    out.colour.create(h, w, CV_8UC3);
-    out.colour.setTo(cv::Scalar(encode(bg.z(), options.srgb), encode(bg.y(), options.srgb), encode(bg.x(), options.srgb)));
-  }
-  if (options.body_ids) out.body_id = cv::Mat(h, w, CV_32S, cv::Scalar(-1));
-
   const Eigen::Isometry3d camera_from_world = cam.world_from_camera.inverse(Eigen::Isometry);
   std::vector<std::pair<Eigen::Vector3f, float>> lights;  // travel direction in camera frame, intensity
   for (const Light& l : scene.lights)
@@ -349,8 +449,8 @@ RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam
   const Plane far_plane{{0, 0, -1}, static_cast<float>(cam.far_m)};
   constexpr unsigned kNear = 1u, kGuard = 0xfu << 6;  // outcode bits that force clipping
 
-  Target target{w, h, inverse_depth_.data(), options.colour ? &out.colour : nullptr,
-                options.body_ids ? &out.body_id : nullptr, {0, 0, 0}, -1};
+  Target target{w, h, inverse_depth_.data(), options.colour ? colour_.data() : nullptr,
+                options.body_ids ? ids_.data() : nullptr, 0, -1};
   DrawFn draw = options.colour ? (options.body_ids ? &draw_triangle<true, true> : &draw_triangle<true, false>)
                                : (options.body_ids ? &draw_triangle<false, true> : &draw_triangle<false, false>);
 
@@ -367,8 +467,7 @@ RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam
     float intensity = scene.ambient * options.ambient_scale;
     for (const auto& [dir, strength] : lights) intensity += strength * std::max(0.f, -n.dot(dir));
     const Eigen::Vector3f c = rgb * intensity;
-    return std::array<std::uint8_t, 3>{encode(c.z(), options.srgb), encode(c.y(), options.srgb),
-                                       encode(c.x(), options.srgb)};
+    return pack_bgr({encode(c.z(), options.srgb), encode(c.y(), options.srgb), encode(c.x(), options.srgb)});
   };
 
   for (const Primitive& prim : scene.primitives) {
@@ -462,13 +561,23 @@ RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam
     }
   }
 
+  if (options.colour) {
+    const Eigen::Vector3f& bg = scene.background_rgb;
+    const std::uint32_t background =
+        pack_bgr({encode(bg.z(), options.srgb), encode(bg.y(), options.srgb), encode(bg.x(), options.srgb)});
+    out.colour.create(h, w, CV_8UC3);
+    write_bgr(colour_.data(), inverse_depth_.data(), far_inv, background, pixels, out.colour.ptr<std::uint8_t>());
+  }
+  if (options.body_ids) {
+    out.body_id.create(h, w, CV_32S);
+    std::memcpy(out.body_id.ptr<std::int32_t>(), ids_.data(), pixels * sizeof(std::int32_t));
+  }
   if (options.depth) {
-    out.depth.create(h, w, CV_32F);
-    for (int r = 0; r < h; ++r) {
-      const float* z = inverse_depth_.data() + static_cast<std::size_t>(r) * w;
-      float* d = out.depth.ptr<float>(r);
-      for (int c = 0; c < w; ++c) d[c] = z[c] > far_inv ? 1.f / z[c] : 0.f;
-    }
+    const int k = options.depth_stride;
+    out.depth.create((h + k - 1) / k, (w + k - 1) / k, CV_32F);
+    for (int r = 0; r < out.depth.rows; ++r)
+      read_depth(inverse_depth_.data() + static_cast<std::size_t>(k) * r * w, k, out.depth.cols, far_inv,
+                 out.depth.ptr<float>(r));
   }
   return out;
 }

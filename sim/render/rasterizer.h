@@ -14,6 +14,10 @@
 // Determinism: the output depends only on the inputs (bit-identical across runs and processes).
 // Thread-safety: a Rasterizer keeps scratch buffers; use one per thread. The returned images are
 // freshly allocated and owned by the caller.
+// Cost (one core, sim/README.md "Measured"): per primitive a bounding-sphere cull and a transform
+// of its template vertices; per triangle an exact integer setup; per covered pixel a 4-wide SSE2
+// depth test with branch-free selects into a packed colour buffer, written out as BGR once; the
+// depth read-out touches only the pixels the depth image keeps.
 #pragma once
 
 #include <array>
@@ -36,11 +40,16 @@ struct RenderOptions {
   // Level of detail for curved shapes: about one ring segment per this many pixels of projected
   // circumference, between 8 segments and TessellationOptions::segments. 0 = always the finest.
   double lod_pixels_per_segment = 6;
+  // Depth read-out at every k-th pixel: RenderedImages::depth is ceil(h / k) x ceil(w / k) and
+  // depth pixel (u, v) is the z-buffer at image pixel (k u, k v), the same value a full-size
+  // depth image holds there (the ZCam's registered 320x240 depth from its 640x480 pass: k = 2).
+  int depth_stride = 1;
 };
 
 struct RenderedImages {
   cv::Mat colour;   // empty unless RenderOptions::colour
-  cv::Mat depth;    // empty unless RenderOptions::depth; 0 where nothing lies within [near_m, far_m]
+  cv::Mat depth;    // empty unless RenderOptions::depth; 0 where nothing lies within [near_m, far_m];
+                    // (h / depth_stride) x (w / depth_stride), rounded up
   cv::Mat body_id;  // empty unless RenderOptions::body_ids (ground truth for tests only)
 };
 
@@ -72,6 +81,8 @@ class Rasterizer {
   std::vector<ShapeTemplates> levels_;      // coarse to fine; the last is the options as given
   RenderStats stats_;
   std::vector<float> inverse_depth_;        // z-buffer of 1/z, row-major
+  std::vector<std::uint32_t> colour_;       // colour buffer, B | G << 8 | R << 16, row-major
+  std::vector<std::int32_t> ids_;           // body-id buffer, row-major
   std::vector<Eigen::Vector3f> local_;      // scratch: one primitive's local vertices
   std::vector<Eigen::Vector3f> camera_;     // scratch: the same in the camera frame
   std::vector<unsigned> codes_;             // scratch: per-vertex clip outcodes

@@ -60,8 +60,8 @@ class DepthNoise {
  public:
   DepthNoise(const DepthNoiseOptions& options, std::uint64_t seed);
   // Applies the model in place to a CV_32F depth image in metres (0 = missing). `clean` must be
-  // the noise-free depth (edges are found on it). Throws std::invalid_argument for wrong types or
-  // mismatched sizes.
+  // the noise-free depth (edges are found on it before any pixel of `depth` changes, so both may
+  // be the same image). Throws std::invalid_argument for wrong types or mismatched sizes.
   void apply(const cv::Mat& clean, cv::Mat& depth, std::uint64_t frame_index) const;
 
  private:
