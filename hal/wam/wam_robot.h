@@ -1,0 +1,79 @@
+// The `wam` binding of the HAL (issue 8): hal::Robot over a WamDriver on any CanBus, so that the
+// behaviours written against the HAL drive a real Barrett WAM + BarrettHand (SocketCAN) or the
+// puck emulator (virtual bus) unchanged.
+//
+// Arm: joint state from the driver's 500 Hz cycle (tau = the commanded joint torques: the WAM
+// has no joint torque sensors); grasp pose by forward kinematics (sim::WamModel) of the measured
+// joints, the grasp point 0.12 m out of the palm; IK = sim::solve_ik as the sim binding uses it
+// (unreachable: not within 5 mm / 0.05 rad); straight-line moves re-solve the IK every cycle
+// along a smoothstep path, as the sim does. Hand: the driver's hand commands; joint_positions in
+// the sim's order (HandState). Proprioception: one sample per cycle. No cameras or microphone
+// (nullptr): the WAM's own bus carries none.
+//
+// Clock: now_ns() = bus clock - the time start-up finished. wait() runs driver cycles; a driver
+// fault surfaces as WamFault from wait() (and every later command), the arm already commanded
+// safe. Not thread-safe.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "hal/interfaces/robot.h"
+#include "hal/wam/wam_driver.h"
+
+namespace grounded::hal::wam {
+
+struct WamRobotConfig {
+  WamDriverOptions driver;
+  // Where the WAM's base sits in the world: the sim's right arm mount, so that behaviours and
+  // marks given in the sim's world frame mean the same place.
+  Eigen::Isometry3d world_from_base = Eigen::Isometry3d(Eigen::Translation3d(0.0, -0.22, 0.40));
+  double grasp_offset_m = 0.12;   // grasp point along the palm's z (frame 7)
+  double hand_max_force_n = 20.0;
+  std::size_t sample_buffer_capacity = 100000;
+};
+
+class WamRobot : public Robot {
+ public:
+  // Starts the driver on `bus` (WamFault if the bus does not answer as a WAM). The bus must
+  // outlive the robot.
+  explicit WamRobot(CanBus& bus, WamRobotConfig config = {});
+  ~WamRobot() override;
+
+  Arm& arm() override;
+  Hand& hand() override;
+  Proprioception& proprioception() override;
+  RgbdCamera* rgbd() override { return nullptr; }
+  Camera* camera(int index) override;
+  Microphone* microphone() override { return nullptr; }
+  std::int64_t now_ns() const override;
+
+  WamDriver& driver() { return driver_; }
+  // Waits (running cycles) until the safety module is ACTIVE; false on timeout.
+  bool wait_for_activation(double timeout_s);
+  // Keeps `owned` alive as long as the robot (make_wam_robot's bus and emulator).
+  void keep_alive(std::shared_ptr<void> owned) { owned_ = std::move(owned); }
+
+ protected:
+  void advance_ns(std::int64_t ns) override;
+  std::int64_t tick_ns() const override;
+
+ private:
+  class WamArm;
+  class WamHand;
+  std::shared_ptr<void> owned_;  // first member: destroyed last
+  WamRobotConfig config_;
+  WamDriver driver_;
+  std::int64_t t0_ = 0;
+  std::unique_ptr<WamArm> arm_;
+  std::unique_ptr<WamHand> hand_;
+  std::unique_ptr<BufferedSensor<Proprioception, ProprioSample>> proprio_;
+};
+
+// The binding's factory for `--hal wam:<spec>`: "emulated" = virtual bus + puck emulator (rigid
+// arm plant at the ready pose, hand, the pendant's Shift-Activate pressed after start-up);
+// anything else names a SocketCAN interface ("can0"), whose operator presses Shift-Activate.
+// Throws std::invalid_argument for an empty spec, CanBusError if the interface cannot be opened,
+// WamFault if the WAM does not start.
+std::unique_ptr<Robot> make_wam_robot(const std::string& spec);
+
+}  // namespace grounded::hal::wam
