@@ -2,17 +2,26 @@
 // the right arm reaches over the object, the block drops in and rattles, the object is picked up
 // (scripted as a kinematic path, as if held), moved, shaken, flipped and dropped, while the hand
 // closes and opens. 10 s of simulated time per iteration.
-//   bench_sim --benchmark_filter=Physics   physics alone
-//   bench_sim --benchmark_filter=Sensors   plus the ZCam (20 fps RGB-D), two head cameras (15 fps), microphone
-//   bench_sim --benchmark_filter=Microphone physics plus the microphone only
+//   bench_sim --benchmark_filter=Physics      physics alone
+//   bench_sim --benchmark_filter=Microphone   physics + microphone
+//   bench_sim --benchmark_filter=Chapter5     physics + ZCam (20 fps RGB-D) + microphone: what chapter 5 records
+//   bench_sim --benchmark_filter=AllSensors   + the two head cameras (15 fps): every sensor on
+// A consumer drains the rig after every step, as the HAL does. "/drop" frees every frame at once
+// (a consumer that encodes or discards frames: malloc hands the same memory back); "/keep" holds
+// every frame of the trial (the HAL's default 200-frame buffers do that for a 10 s trial), so each
+// frame is fresh memory the kernel must fault in and zero, which on the development VM costs more
+// than rendering the frame.
 // Counters: rtf = simulated seconds / wall seconds; rtf_cpu = simulated seconds / CPU seconds of
-// the stepping thread (the same on an idle machine; fairer on a loaded one).
+// the stepping thread, user + system (the same on an idle machine; fairer on a loaded one);
+// frames = camera frames per trial.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
+#include <ctime>
+#include <iterator>
 #include <numbers>
+#include <vector>
 
 #include "sim/robot/robot.h"
 #include "sim/world/experimenter.h"
@@ -35,7 +44,24 @@ Eigen::Isometry3d object_path(const Eigen::Isometry3d& start, double t) {
   return p;
 }
 
-void trial(World& w, SensorRig* rig, Experimenter& e, double seconds) {
+struct Consumer {
+  bool keep = false;
+  std::vector<TimedRgbd> rgbd;
+  std::vector<TimedImage> images;
+  std::int64_t frames = 0, audio_samples = 0;
+  void drain(SensorRig& rig) {
+    std::vector<TimedRgbd> r = rig.drain_rgbd();
+    std::vector<TimedImage> i = rig.drain_head_images();
+    frames += static_cast<std::int64_t>(r.size() + i.size());
+    audio_samples += static_cast<std::int64_t>(rig.drain_audio().size());
+    if (keep) {
+      std::move(r.begin(), r.end(), std::back_inserter(rgbd));
+      std::move(i.begin(), i.end(), std::back_inserter(images));
+    }
+  }
+};
+
+void trial(World& w, SensorRig* rig, Consumer& consumer, Experimenter& e, double seconds) {
   Arm& arm = w.robot().arm(0);
   const Eigen::Isometry3d start = w.pose(e.object_id());
   // Block released from the hand's height over the object at t = 1.5 s.
@@ -62,16 +88,24 @@ void trial(World& w, SensorRig* rig, Experimenter& e, double seconds) {
       w.set_velocity(e.object_id(), (next.translation() - now.translation()) / dt, r.axis() * r.angle() / dt);
     }
     if (t >= 8.8 && t < 8.8 + dt) w.set_kinematic(e.object_id(), false);
-    if (rig) rig->step();
-    else w.step();
+    if (rig) {
+      rig->step();
+      consumer.drain(*rig);
+    } else {
+      w.step();
+    }
   }
 }
 
-void run(benchmark::State& state, bool sensors, bool cameras = true) {
+struct Sensors {
+  bool any = false, zcam = false, head = false, keep = false;
+};
+
+void run(benchmark::State& state, Sensors sensors) {
   const ObjectSpec bucket = find_object(load_shipped_object_set("ch5"), "red_bucket").spec;
   const BlockSpec block = find_block(load_shipped_blocks(), "small_block");
   const double seconds = 10.0;
-  double wall = 0, cpu = 0, contacts = 0;
+  double wall = 0, cpu = 0, contacts = 0, frames = 0;
   std::uint64_t seed = 1;
   for (auto _ : state) {
     state.PauseTiming();
@@ -80,30 +114,45 @@ void run(benchmark::State& state, bool sensors, bool cameras = true) {
     Experimenter e(*w);
     e.reset(bucket, block, seed++);
     std::unique_ptr<SensorRig> rig;
-    if (sensors) rig = std::make_unique<SensorRig>(*w, SensorRigConfig{.zcam = cameras, .head_cameras = cameras});
+    if (sensors.any)
+      rig = std::make_unique<SensorRig>(*w, SensorRigConfig{.zcam = sensors.zcam, .head_cameras = sensors.head});
+    auto consumer = std::make_unique<Consumer>();
+    consumer->keep = sensors.keep;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
     timespec c0{}, c1{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
-    trial(*w, rig.get(), e, seconds);
+    trial(*w, rig.get(), *consumer, e, seconds);
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cpu += (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
     contacts += static_cast<double>(rig ? rig->drain_contact_events().size() : w->drain_contact_events().size());
+    frames += static_cast<double>(consumer->frames);
     benchmark::DoNotOptimize(w->state_hash());
+    state.PauseTiming();
+    consumer.reset();  // freeing kept frames is not part of the trial
+    state.ResumeTiming();
   }
-  state.counters["rtf"] = seconds * static_cast<double>(state.iterations()) / wall;
+  const double n = static_cast<double>(state.iterations());
+  state.counters["rtf"] = seconds * n / wall;
   // On a shared (loaded) machine the thread's CPU time is the fairer measure of one core.
-  state.counters["rtf_cpu"] = seconds * static_cast<double>(state.iterations()) / cpu;
-  state.counters["contact_events_per_sim_s"] = contacts / (seconds * static_cast<double>(state.iterations()));
+  state.counters["rtf_cpu"] = seconds * n / cpu;
+  state.counters["contact_events_per_sim_s"] = contacts / (seconds * n);
+  state.counters["frames"] = frames / n;
 }
 
-void BM_Chapter5TrialPhysics(benchmark::State& state) { run(state, false); }
-void BM_Chapter5TrialSensors(benchmark::State& state) { run(state, true); }
-void BM_Chapter5TrialMicrophoneOnly(benchmark::State& state) { run(state, true, false); }
+void BM_Chapter5TrialPhysics(benchmark::State& state) { run(state, {}); }
+void BM_Chapter5TrialMicrophone(benchmark::State& state) { run(state, {.any = true}); }
+void BM_Chapter5TrialChapter5Sensors(benchmark::State& state) {
+  run(state, {.any = true, .zcam = true, .keep = state.range(0) != 0});
+}
+void BM_Chapter5TrialAllSensors(benchmark::State& state) {
+  run(state, {.any = true, .zcam = true, .head = true, .keep = state.range(0) != 0});
+}
 BENCHMARK(BM_Chapter5TrialPhysics)->Unit(benchmark::kSecond)->Iterations(2);
-BENCHMARK(BM_Chapter5TrialSensors)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK(BM_Chapter5TrialMicrophoneOnly)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Chapter5TrialMicrophone)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Chapter5TrialChapter5Sensors)->ArgName("keep")->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_Chapter5TrialAllSensors)->ArgName("keep")->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace grounded::sim
