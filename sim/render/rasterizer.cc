@@ -565,16 +565,16 @@ RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam
     const Eigen::Vector3f& bg = scene.background_rgb;
     const std::uint32_t background =
         pack_bgr({encode(bg.z(), options.srgb), encode(bg.y(), options.srgb), encode(bg.x(), options.srgb)});
-    out.colour.create(h, w, CV_8UC3);
+    out.colour = frames_.make(h, w, CV_8UC3);
     write_bgr(colour_.data(), inverse_depth_.data(), far_inv, background, pixels, out.colour.ptr<std::uint8_t>());
   }
   if (options.body_ids) {
-    out.body_id.create(h, w, CV_32S);
+    out.body_id = frames_.make(h, w, CV_32S);
     std::memcpy(out.body_id.ptr<std::int32_t>(), ids_.data(), pixels * sizeof(std::int32_t));
   }
   if (options.depth) {
     const int k = options.depth_stride;
-    out.depth.create((h + k - 1) / k, (w + k - 1) / k, CV_32F);
+    out.depth = frames_.make((h + k - 1) / k, (w + k - 1) / k, CV_32F);
     for (int r = 0; r < out.depth.rows; ++r)
       read_depth(inverse_depth_.data() + static_cast<std::size_t>(k) * r * w, k, out.depth.cols, far_inv,
                  out.depth.ptr<float>(r));

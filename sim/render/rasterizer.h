@@ -13,7 +13,8 @@
 //
 // Determinism: the output depends only on the inputs (bit-identical across runs and processes).
 // Thread-safety: a Rasterizer keeps scratch buffers; use one per thread. The returned images are
-// freshly allocated and owned by the caller.
+// owned by the caller; their memory comes from the rasteriser's FramePool (frame_pool.h), so
+// frames the caller has released are reused for later ones.
 // Cost (one core, sim/README.md "Measured"): per primitive a bounding-sphere cull and a transform
 // of its template vertices; per triangle an exact integer setup; per covered pixel a 4-wide SSE2
 // depth test with branch-free selects into a packed colour buffer, written out as BGR once; the
@@ -25,6 +26,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "sim/render/frame_pool.h"
 #include "sim/render/scene.h"
 #include "sim/render/tessellation.h"
 
@@ -73,12 +75,16 @@ class Rasterizer {
   // for NaN/inf poses or sizes, negative sizes, zero light directions and bad camera intrinsics.
   RenderedImages render(const SceneView& scene, const CameraModel& camera, const RenderOptions& options = {});
 
+  // The pool the returned images come from (the cameras take their other frames from it too).
+  FramePool& frame_pool() { return frames_; }
+
   const RenderStats& last_stats() const { return stats_; }
   // The finest tessellation (TessellationOptions as given).
   const ShapeTemplates& templates() const { return levels_.back(); }
 
  private:
   std::vector<ShapeTemplates> levels_;      // coarse to fine; the last is the options as given
+  FramePool frames_;                        // memory of the returned images
   RenderStats stats_;
   std::vector<float> inverse_depth_;        // z-buffer of 1/z, row-major
   std::vector<std::uint32_t> colour_;       // colour buffer, B | G << 8 | R << 16, row-major

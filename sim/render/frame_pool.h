@@ -1,0 +1,38 @@
+// Recycled memory for camera frames (issue 5, speed): a frame the caller has released gives its
+// buffer back to the pool that made it, and the next frame of that size reuses it, so a steady
+// stream of frames does not make malloc return memory to the kernel and fault it in again (on
+// the development VM a fresh 1 MB frame costs more to fault in than to render).
+//
+// The images are ordinary cv::Mat (refcounted, owned by whoever holds them); only where their
+// bytes live differs. A frame from make() has unspecified contents: the caller writes every byte.
+// Copies made with clone()/copyTo() use OpenCV's default allocator.
+// Lifetime: frames may outlive the pool; their memory is then freed when the last one goes.
+// Thread-safety: make() on one thread per pool; frames may be released from any thread.
+#pragma once
+
+#include <cstddef>
+#include <opencv2/core.hpp>
+
+namespace grounded::sim {
+
+class FramePool {
+ public:
+  // Keeps at most max_free_bytes of released buffers (the rest are freed at once).
+  explicit FramePool(std::size_t max_free_bytes = std::size_t{24} << 20);
+  ~FramePool();
+  FramePool(const FramePool&) = delete;
+  FramePool& operator=(const FramePool&) = delete;
+  FramePool(FramePool&& other) noexcept;  // the moved-from pool is empty: make() throws std::logic_error
+  FramePool& operator=(FramePool&& other) noexcept;
+
+  // A continuous rows x cols image of `type` whose memory comes from the pool.
+  cv::Mat make(int rows, int cols, int type);
+
+  std::size_t free_bytes() const;  // released buffers held now (for tests)
+
+ private:
+  class Allocator;
+  Allocator* allocator_;  // deletes itself once the pool and every frame it made are gone
+};
+
+}  // namespace grounded::sim
