@@ -104,7 +104,9 @@ TEST(WamFaults, ATorqueCommandBeyondItsLimit) {
   ASSERT_GE(m.rig.host_frames.size(), sent_before + 3);
   for (std::size_t i = sent_before; i < m.rig.host_frames.size(); ++i) {
     const CanFrame& f = m.rig.host_frames[i].frame;
-    if (f.dlc == 8) EXPECT_EQ(decode_torques(f), (std::array<std::int32_t, 4>{0, 0, 0, 0}));
+    if (f.dlc == 8) {
+      EXPECT_EQ(decode_torques(f), (std::array<std::int32_t, 4>{0, 0, 0, 0}));
+    }
   }
   m.expect_safe_and_latched(e, "joint 1 (j1) torque 70 N*m outside [-60, 60]");
 }
