@@ -1,18 +1,18 @@
 #include "hal/wam/socket_can_bus.h"
 
 #include <cerrno>
-#include <chrono>
 #include <cstring>
 
 #if defined(__linux__)
 #include <linux/can.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
-#include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 #endif
+
+#include "hal/wam/fd_wait.h"
 
 namespace grounded::hal::wam {
 
@@ -22,9 +22,7 @@ std::string open_error(const std::string& name, const std::string& why) {
 }
 }  // namespace
 
-std::int64_t SocketCanBus::now_ns() const {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+std::int64_t SocketCanBus::now_ns() const { return steady_now_ns(); }
 
 #if defined(__linux__)
 
@@ -78,17 +76,7 @@ void SocketCanBus::send(const CanFrame& f) {
 
 std::optional<CanFrame> SocketCanBus::receive(std::int64_t deadline_ns) {
   for (;;) {
-    const std::int64_t left = deadline_ns - now_ns();
-    pollfd p{fd_, POLLIN, 0};
-    const int r = ::poll(&p, 1, left <= 0 ? 0 : static_cast<int>((left + 999999) / 1000000));
-    if (r < 0) {
-      if (errno == EINTR) continue;
-      throw CanBusError(describe() + ": poll failed: " + std::strerror(errno));
-    }
-    if (r == 0) {
-      if (now_ns() >= deadline_ns) return std::nullopt;
-      continue;
-    }
+    if (!wait_readable(fd_, deadline_ns, describe())) return std::nullopt;
     can_frame in{};
     const ssize_t n = ::read(fd_, &in, sizeof in);
     if (n < 0) {

@@ -2,13 +2,13 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
-#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstring>
+
+#include "hal/wam/fd_wait.h"
 
 namespace grounded::hal::wam {
 
@@ -55,9 +55,7 @@ std::string UdpCanBus::describe() const {
   return "udp CAN bus 127.0.0.1:" + std::to_string(local_port_) + "->" + std::to_string(remote_port_);
 }
 
-std::int64_t UdpCanBus::now_ns() const {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+std::int64_t UdpCanBus::now_ns() const { return steady_now_ns(); }
 
 void UdpCanBus::send(const CanFrame& f) {
   if (remote_port_ <= 0) throw CanBusError(describe() + ": no remote port set");
@@ -70,19 +68,7 @@ void UdpCanBus::send(const CanFrame& f) {
 
 std::optional<CanFrame> UdpCanBus::receive(std::int64_t deadline_ns) {
   for (;;) {
-    const std::int64_t left = deadline_ns - now_ns();
-    pollfd p{fd_, POLLIN, 0};
-    // Round the wait up to whole milliseconds (poll's unit); a zero wait still polls once.
-    const int ms = left <= 0 ? 0 : static_cast<int>((left + 999999) / 1000000);
-    const int r = ::poll(&p, 1, ms);
-    if (r < 0) {
-      if (errno == EINTR) continue;
-      throw CanBusError(describe() + ": poll failed: " + std::strerror(errno));
-    }
-    if (r == 0) {
-      if (now_ns() >= deadline_ns) return std::nullopt;
-      continue;
-    }
+    if (!wait_readable(fd_, deadline_ns, describe())) return std::nullopt;
     std::uint8_t buf[32];
     const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
     if (n < 0) {
