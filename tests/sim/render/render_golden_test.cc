@@ -95,5 +95,24 @@ TEST(RenderGolden, DepthOnlyAndIdsOnlyPasses) {
   EXPECT_EQ(h, 0xd44c72aef4af62c0ULL) << std::hex << "0x" << h;
 }
 
+TEST(RenderGolden, RecycledFrameMemoryLeavesNoTrace) {
+  // Frames reuse the memory of released ones (frame_pool.h): every byte must be rewritten.
+  ZCamOptions o;
+  o.seed = 5;
+  ZCam cam(o);
+  const SceneView scene = demo_tabletop_scene();
+  SceneView other = demo_tabletop_scene({.wall_segments = 12, .robot = false});
+  other.background_rgb = {0.1f, 0.9f, 0.2f};
+  std::uint64_t first = 0;
+  for (int round = 0; round < 3; ++round) {
+    const RgbdFrame a = cam.capture(scene, demo_head_camera_pose(), 3);
+    const std::uint64_t h = hash_of(a.depth, hash_of(a.colour));
+    if (round == 0) first = h;
+    EXPECT_EQ(h, first) << "round " << round;
+    EXPECT_EQ(h, 0x629327d25c63ae01ULL);  // the ZCamOnePass value
+    cam.capture(other, look_at({0.3, 0.4, 1.1}, {0.6, 0, 0.75}), 9);  // released at once: its memory is next
+  }
+}
+
 }  // namespace
 }  // namespace grounded::sim

@@ -268,6 +268,31 @@ TEST(MicrophoneSynth, DecayedModesAreCulled) {
   EXPECT_EQ(synth.stats().mode_samples, cost);  // silence costs no mode updates
 }
 
+TEST(MicrophoneSynth, CostIsSoundingModesTimesSamples) {
+  // Between cull points (every 512 samples) the synthesiser updates exactly the sounding modes,
+  // once per sample: the cost follows what rings, not how many bodies or events there were.
+  MicrophoneSynth synth(quiet_room());
+  ContactEvent first = impact(0.0, 0.05, "metal", 0.3);
+  synth.push(std::span(&first, 1));
+  render(synth, 1023.5 / kRate);  // samples 0..1023
+  std::int64_t before = synth.stats().mode_samples;
+  render(synth, 1535.5 / kRate);  // 1024..1535, after the cull at 1024
+  const int one_body = synth.stats().active_modes;
+  ASSERT_GE(one_body, 8);
+  EXPECT_EQ(synth.stats().mode_samples - before, std::int64_t{one_body} * 512);
+  // A second, identical body struck now adds its own modes, and only those.
+  ContactEvent second = impact(1536.0 / kRate, 0.05, "metal", 0.3);
+  second.body_a = 3, second.body_b = 4;
+  synth.push(std::span(&second, 1));
+  render(synth, 2047.5 / kRate);
+  before = synth.stats().mode_samples;
+  render(synth, 2559.5 / kRate);
+  const int two_bodies = synth.stats().active_modes;
+  EXPECT_EQ(synth.stats().mode_samples - before, std::int64_t{two_bodies} * 512);
+  EXPECT_GT(two_bodies, one_body + one_body / 2);
+  EXPECT_LE(two_bodies, 2 * (one_body + 2 * sound_preset("plastic").modes));
+}
+
 TEST(MicrophoneSynth, LoudImpactsAreLimitedNotWrapped) {
   ContactEvent e = impact(0.01, 50.0, "metal", 0.3);
   e.position_world = MicrophoneOptions{}.position_world;
