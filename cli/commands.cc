@@ -2,7 +2,10 @@
 
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "engine/graph_runner.h"
@@ -55,7 +58,20 @@ void Commands::add_to(CLI::App& app) {
   run_cmd->add_option("--record-streams", record_streams, "streams to record (default: all that can be)")
       ->delimiter(',');
   run_cmd->add_flag("--quiet", quiet, "no progress on stderr");
-  run_cmd->callback([this] { run(false); });
+  run_cmd->add_option("--hal", hal,
+                      "robot binding, overriding the graph's hal: section: sim (the simulation, default) or "
+                      "replay:LOG (the robot's recorded streams, as `grounded replay LOG`)");
+  run_cmd->callback([this] {
+    if (hal.rfind("replay:", 0) == 0) {
+      log = hal.substr(7);
+      run(true);
+    } else if (hal.empty() || hal == "sim") {
+      run(false);
+    } else {
+      std::cerr << "grounded run: --hal " << hal << ": unknown binding (sim, replay:LOG)\n";
+      exit_code = 2;
+    }
+  });
 
   auto* replay_cmd = app.add_subcommand("replay", "run a graph with its sources replaced by a recorded log");
   replay_cmd->add_option("log", log, "log written by run --record")->required();
@@ -103,6 +119,15 @@ bool Commands::load_plugins() {
   return true;
 }
 
+namespace {
+// Ctrl-C: the first asks the run to stop cleanly (sources stop, the graph drains, results.json and
+// the log are written); a second one, while that drains, ends the process at once.
+std::atomic<bool> g_interrupt{false};
+extern "C" void on_sigint(int) {
+  if (g_interrupt.exchange(true)) std::_Exit(130);
+}
+}  // namespace
+
 void Commands::run(bool replay) {
   if (!load_plugins()) return;
   RunRequest req;
@@ -119,7 +144,13 @@ void Commands::run(bool replay) {
   if (replay) req.replay_path = log;
   req.progress = !quiet && isatty(STDERR_FILENO) && !std::getenv("CI");
   req.command_line = command_line;
+  req.interrupt = &g_interrupt;
+  struct sigaction action {};
+  action.sa_handler = on_sigint;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
   const RunOutcome outcome = run_graph_file(req);
+  signal(SIGINT, SIG_DFL);
   if (!outcome.diagnostics.ok()) {
     print(outcome.diagnostics);
     exit_code = 2;
@@ -132,6 +163,10 @@ void Commands::run(bool replay) {
     return;
   }
   std::cout << (outcome.output_dir / "results.json").string() << "\n";
+  if (outcome.results_json.value("interrupted", false)) {
+    std::cerr << "interrupted: the sources were stopped early; results.json holds what was processed until then\n";
+    exit_code = 130;
+  }
 }
 
 void Commands::validate() {

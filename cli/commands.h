@@ -25,6 +25,7 @@ struct Commands {
   std::string record;
   std::vector<std::string> record_streams;
   std::string log;
+  std::string hal;  // run --hal BINDING[:ARG]
   int threads = 1;
   int64_t seed = -1;
   std::string describe;

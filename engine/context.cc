@@ -57,6 +57,29 @@ const Packet& Context::packet(std::string_view input) const {
   return p;
 }
 
+size_t Context::input_count(std::string_view input) const { return rt_->inst->port_slots[input_port(rt_, input)].size(); }
+
+namespace {
+int slot_of(const NodeRuntime* rt, std::string_view input, size_t index) {
+  const auto& slots = rt->inst->port_slots[input_port(rt, input)];
+  if (index >= slots.size())
+    misuse(rt, "reads input '" + std::string(input) + "' #" + std::to_string(index) + " of " + std::to_string(slots.size()));
+  return slots[index];
+}
+}  // namespace
+
+bool Context::has(std::string_view input, size_t index) const { return !rt_->current[slot_of(rt_, input, index)].empty(); }
+
+const Packet& Context::packet(std::string_view input, size_t index) const {
+  const Packet& p = rt_->current[slot_of(rt_, input, index)];
+  if (p.empty()) misuse(rt_, "reads input '" + std::string(input) + "' #" + std::to_string(index) + " which has no packet now");
+  return p;
+}
+
+const std::string& Context::input_stream(std::string_view input, size_t index) const {
+  return rt_->shared->graph->streams[rt_->inst->input_streams[slot_of(rt_, input, index)]].name;
+}
+
 bool Context::output_wired(std::string_view output) const {
   return rt_->inst->output_streams[output_port(rt_, output)] >= 0;
 }
@@ -118,6 +141,10 @@ void Context::parallel_for(size_t n, size_t grain, const std::function<void(size
 }
 
 int Context::threads() const { return rt_->shared->pool->threads(); }
+
+void Context::add_simulated_seconds(double seconds) {
+  if (seconds > 0) rt_->simulated_s += seconds;
+}
 
 void Context::note(const std::string& text) const {
   if (rt_->shared->progress) std::cerr << "[" << rt_->inst->spec.id << "] " << text << "\n";

@@ -28,6 +28,10 @@ Contract& Contract::optional_input(std::string name, std::string type, std::stri
   inputs_.push_back({std::move(name), std::move(type), std::move(doc), true});
   return *this;
 }
+Contract& Contract::input_many(std::string name, std::string type, std::string doc) {
+  inputs_.push_back({std::move(name), std::move(type), std::move(doc), false, true});
+  return *this;
+}
 Contract& Contract::output(std::string name, std::string type, std::string doc) {
   outputs_.push_back({std::move(name), std::move(type), std::move(doc), false});
   return *this;
@@ -102,6 +106,7 @@ nlohmann::json Contract::to_json() const {
     for (const auto& p : list) {
       nlohmann::json j{{"name", p.name}, {"type", p.type}, {"doc", p.doc}};
       if (p.optional) j["optional"] = true;
+      if (p.many) j["many"] = true;
       out.push_back(std::move(j));
     }
     return out;

@@ -16,6 +16,7 @@ struct PortSpec {
   std::string type;  // a registered payload type name
   std::string doc;
   bool optional = false;  // an input that may be left unwired
+  bool many = false;      // an input wired to a list of streams (Context::input_count)
 };
 
 enum class ParamKind { Int, Float, Bool, String, Enum, IntList, FloatList, StringList, Any };
@@ -39,6 +40,9 @@ class Contract {
   Contract& input(std::string name, std::string type, std::string doc);
   Contract& optional_input(std::string name, std::string type, std::string doc);
   Contract& output(std::string name, std::string type, std::string doc);
+  // An input wired to one or more streams, as a list (`inputs: {in: [a, b]}`) or with a
+  // `*` pattern over the graph's streams (`inputs: {in: ["labels_*"]}`, matches in name order).
+  Contract& input_many(std::string name, std::string type, std::string doc);
 
   // Parameters. `std::nullopt` as default makes the parameter required.
   Contract& param_int(std::string name, std::optional<int64_t> def, std::string doc,

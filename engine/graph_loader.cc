@@ -180,7 +180,7 @@ class Expander {
         }
       }
     }
-    read_wires(item["inputs"], "inputs", who, scope, node.inputs);
+    read_input_wires(item["inputs"], who, scope, node.inputs);
     read_wires(item["outputs"], "outputs", who, scope, node.outputs);
     spec_.nodes.push_back(std::move(node));
   }
@@ -199,6 +199,62 @@ class Expander {
       }
       out.push_back({kv.first.Scalar(), to_string(kv.second, scope, field + "." + kv.first.Scalar()), at(kv.first)});
     }
+  }
+
+  // inputs: port: STREAM | [STREAM, ...] | {stream: STREAM or list, where: {field: value or list}}
+  // A list (or a variable holding one) wires a `many` port to several streams.
+  void read_input_wires(const YAML::Node& map, const std::string& who, const Scope& scope, std::vector<Wire>& out) {
+    if (!map) return;
+    if (!map.IsMap()) {
+      diag_.add(who + ": 'inputs' must be a mapping of port: stream", at(map));
+      return;
+    }
+    for (const auto& kv : map) {
+      const std::string port = kv.first.Scalar(), field = "inputs." + port;
+      YAML::Node streams = kv.second;
+      std::shared_ptr<const WireFilter> filter;
+      if (kv.second.IsMap()) {
+        check_keys(kv.second, {"stream", "where"}, "input wire");
+        streams.reset(kv.second["stream"]);  // assignment would write into kv.second
+        if (!streams) {
+          diag_.add(who + ": " + field + " needs 'stream'", at(kv.second));
+          continue;
+        }
+        if (const auto where = kv.second["where"]) filter = read_filter(where, who, field, scope);
+      }
+      const json v = to_json(streams, scope);
+      std::vector<std::string> names;
+      if (v.is_string()) names.push_back(v.get<std::string>());
+      for (const auto& e : v.is_array() ? v : json::array()) {
+        if (e.is_string()) names.push_back(e.get<std::string>());
+        else diag_.add(who + ": " + field + ": every entry must name a stream", at(streams));
+      }
+      if (names.empty() && !v.is_array()) diag_.add(who + ": " + field + " must name a stream or a list of streams", at(streams));
+      if (v.is_array() && v.empty()) diag_.add(who + ": " + field + " is an empty list", at(streams));
+      for (auto& n : names) out.push_back({port, std::move(n), at(kv.first), filter});
+    }
+  }
+
+  std::shared_ptr<const WireFilter> read_filter(const YAML::Node& where, const std::string& who,
+                                                const std::string& field, const Scope& scope) {
+    static const std::vector<std::string> kFields = {"object", "trial", "behaviour", "block", "modality"};
+    if (!where.IsMap()) {
+      diag_.add(who + ": " + field + ".where must be a mapping of metadata field: value", at(where));
+      return nullptr;
+    }
+    check_keys(where, kFields, "metadata field (in " + field + ".where)");
+    auto f = std::make_shared<WireFilter>();
+    for (const auto& kv : where) {
+      const json v = to_json(kv.second, scope);
+      std::vector<std::string> values;
+      for (const auto& e : v.is_array() ? v : json::array({v})) {
+        if (e.is_string()) values.push_back(e.get<std::string>());
+        else if (e.is_number_integer()) values.push_back(std::to_string(e.get<int64_t>()));
+        else diag_.add(who + ": " + field + ".where." + kv.first.Scalar() + ": values must be strings or integers", at(kv.second));
+      }
+      f->fields.emplace_back(kv.first.Scalar(), std::move(values));
+    }
+    return f;
   }
 
   Scope with_scope(const YAML::Node& item, const Scope& scope) {
@@ -406,12 +462,46 @@ nlohmann::json GraphSpec::expanded() const {
   for (const auto& n : nodes) {
     json p = json::object(), in = json::object(), out = json::object();
     for (const auto& e : n.params) p[e.name] = e.value;
-    for (const auto& w : n.inputs) in[w.port] = w.stream;
+    for (const auto& w : n.inputs) {
+      json one = w.filter ? json{{"stream", w.stream}, {"where", w.filter->to_json()}} : json(w.stream);
+      if (!in.contains(w.port)) in[w.port] = one;
+      else if (in[w.port].is_array()) in[w.port].push_back(one);
+      else in[w.port] = json::array({in[w.port], one});
+    }
     for (const auto& w : n.outputs) out[w.port] = w.stream;
     nodes_json.push_back({{"id", n.id}, {"type", n.type}, {"params", p}, {"inputs", in}, {"outputs", out}});
   }
   return {{"graph", name}, {"description", description}, {"params", params},
           {"hal", hal},    {"seed", seed},               {"nodes", nodes_json}};
+}
+
+bool WireFilter::matches(const Metadata* meta) const {
+  for (const auto& [field, values] : fields) {
+    std::string have;
+    if (meta) {
+      if (field == "object") have = meta->object;
+      else if (field == "trial") have = std::to_string(meta->trial);
+      else if (field == "behaviour") have = meta->behaviour;
+      else if (field == "block") have = meta->block;
+      else if (field == "modality") have = meta->modality;
+    }
+    if (std::find(values.begin(), values.end(), have) == values.end()) return false;
+  }
+  return true;
+}
+
+nlohmann::json WireFilter::to_json() const {
+  json out = json::object();
+  for (const auto& [field, values] : fields) out[field] = values.size() == 1 ? json(values[0]) : json(values);
+  return out;
+}
+
+void Diagnostics::add(std::string message, SourceLocation where) {
+  for (const auto& e : errors_)
+    if (e.message() == message && e.where().file == where.file && e.where().line == where.line &&
+        e.where().column == where.column)
+      return;
+  errors_.emplace_back(std::move(message), std::move(where));
 }
 
 std::string Diagnostics::to_string() const {

@@ -174,6 +174,7 @@ RunOutcome run_graph_file(const RunRequest& request) {
   options.threads = request.threads;
   options.output_dir = outcome.output_dir;
   options.progress = request.progress;
+  options.interrupt = request.interrupt;
 
   std::optional<LogWriter> writer;
   std::vector<int> log_index(graph.streams.size(), -1);
@@ -222,13 +223,21 @@ RunOutcome run_graph_file(const RunRequest& request) {
                   {"host", host_name()},
                   {"started", started_text},
                   {"wall_s", wall_s},
+                  {"sim_s", report.simulated_s},
                   {"threads", request.threads},
                   {"command_line", request.command_line},
                   {"node_time", timing}};
   if (request.replay_path) provenance["replayed_from"] = *request.replay_path;
   if (request.record_path) provenance["recorded_to"] = *request.record_path;
   outcome.results_json = {{"graph", graph.spec.name}, {"results", report.results}, {"provenance", provenance}};
+  // The node named `summary` (an evaluation node that gathers a graph's headline figures) is
+  // lifted to the top level, where users and checks look for it.
+  if (auto it = report.results.find("summary"); it != report.results.end()) {
+    outcome.results_json["summary"] = *it;
+    outcome.results_json["results"].erase("summary");
+  }
   if (!outcome.status) outcome.results_json["error"] = outcome.status.error().message();
+  if (report.interrupted) outcome.results_json["interrupted"] = true;
   // A run whose results cannot be saved has failed, whatever it computed.
   Status saved = write_results(outcome.output_dir, outcome.results_json);
   if (outcome.status && !saved) outcome.status = saved;

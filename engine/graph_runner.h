@@ -35,6 +35,7 @@ struct RunRequest {
   std::optional<std::string> replay_path;   // sources replaced by this log
   bool progress = false;
   std::vector<std::string> command_line;  // for provenance
+  const std::atomic<bool>* interrupt = nullptr;  // RunOptions::interrupt
 };
 
 struct RunOutcome {

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/metadata.h"
 #include "engine/status.h"
 
 namespace grounded {
@@ -20,10 +22,19 @@ struct ParamEntry {
   bool broken = false;  // its ${var} substitution failed (already reported)
 };
 
+// `where:` of an input wire: the consumer sees only packets whose metadata matches every field
+// (object, trial, behaviour, block, modality), each against one value or any of a list.
+struct WireFilter {
+  std::vector<std::pair<std::string, std::vector<std::string>>> fields;
+  bool matches(const Metadata* meta) const;
+  nlohmann::json to_json() const;
+};
+
 struct Wire {
   std::string port;
-  std::string stream;
+  std::string stream;  // may hold `*` patterns until validation (inputs of `many` ports)
   SourceLocation where;
+  std::shared_ptr<const WireFilter> filter;  // inputs only; null = every packet
 };
 
 struct NodeSpec {
@@ -54,7 +65,8 @@ struct GraphSpec {
 // Errors found while loading or validating, in the order found.
 class Diagnostics {
  public:
-  void add(std::string message, SourceLocation where = {}) { errors_.emplace_back(std::move(message), std::move(where)); }
+  // The same message at the same place is kept once (a sub-graph included n times fails n times).
+  void add(std::string message, SourceLocation where = {});
   bool ok() const { return errors_.empty(); }
   const std::vector<Error>& errors() const { return errors_; }
   std::string to_string() const;  // one error per line

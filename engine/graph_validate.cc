@@ -200,6 +200,9 @@ class Validator {
       const Contract& c = n.type->contract;
       n.output_streams.assign(c.outputs().size(), -1);
       n.input_streams.assign(c.inputs().size(), -1);
+      n.slot_port.resize(c.inputs().size());
+      for (size_t p = 0; p < c.inputs().size(); ++p) n.slot_port[p] = int(p);
+      n.port_slots.assign(c.inputs().size(), {});
       std::vector<std::string> outs, ins;
       for (const auto& p : c.outputs()) outs.push_back(p.name);
       for (const auto& p : c.inputs()) ins.push_back(p.name);
@@ -224,7 +227,7 @@ class Validator {
         info.producer = {int(ni), port};
         n.output_streams[port] = s;
       }
-      for (const auto& w : n.spec.inputs) {
+      for (const auto& w : expand_patterns(n)) {
         const auto it = std::find(ins.begin(), ins.end(), w.port);
         if (it == ins.end()) {
           diag_.add(who(n.spec) + ": unknown input port '" + w.port + "' of " + c.type() + did_you_mean(w.port, ins),
@@ -232,11 +235,72 @@ class Validator {
           continue;
         }
         const int port = int(it - ins.begin());
+        if (!n.port_slots[port].empty() && !c.inputs()[port].many) {
+          diag_.add(who(n.spec) + ": input '" + w.port + "' of " + c.type() + " takes one stream, not a list", w.where);
+          continue;
+        }
+        int slot = port;
+        if (!n.port_slots[port].empty()) {
+          slot = int(n.input_streams.size());
+          n.input_streams.push_back(-1);
+          n.slot_port.push_back(port);
+        }
         const int s = stream(w.stream);
-        graph_.streams[s].consumers.push_back({int(ni), port});
-        n.input_streams[port] = s;
+        graph_.streams[s].consumers.push_back({int(ni), slot, w.filter});
+        n.input_streams[slot] = s;
+        n.port_slots[port].push_back(slot);
       }
     }
+  }
+
+  // The graph's produced stream names, for `*` patterns in the inputs of `many` ports.
+  std::vector<std::string> produced_names() const {
+    std::set<std::string> names;
+    for (const auto& n : graph_.nodes)
+      for (const auto& w : n.spec.outputs) names.insert(w.stream);
+    return {names.begin(), names.end()};
+  }
+
+  static bool glob_match(const std::string& pattern, const std::string& text) {
+    // `*` matches any run of characters (iterative, with backtracking to the last star).
+    size_t p = 0, t = 0, star = std::string::npos, mark = 0;
+    while (t < text.size()) {
+      if (p < pattern.size() && pattern[p] == '*') star = p++, mark = t;
+      else if (p < pattern.size() && pattern[p] == text[t]) ++p, ++t;
+      else if (star != std::string::npos) p = star + 1, t = ++mark;
+      else return false;
+    }
+    while (p < pattern.size() && pattern[p] == '*') ++p;
+    return p == pattern.size();
+  }
+
+  // A node's input wires with every `*` pattern replaced by the streams it matches, in name order.
+  std::vector<Wire> expand_patterns(const NodeInstance& n) {
+    std::vector<Wire> out;
+    for (const auto& w : n.spec.inputs) {
+      if (w.stream.find('*') == std::string::npos) {
+        out.push_back(w);
+        continue;
+      }
+      const PortSpec* port = n.type->contract.find_input(w.port);
+      if (port && !port->many) {
+        diag_.add(who(n.spec) + ": input '" + w.port + "' takes one stream; the pattern '" + w.stream +
+                      "' is for inputs that take a list",
+                  w.where);
+        continue;
+      }
+      if (produced_.empty()) produced_ = produced_names();
+      size_t matched = 0;
+      for (const auto& name : produced_)
+        if (glob_match(w.stream, name)) {
+          Wire e = w;
+          e.stream = name;
+          out.push_back(std::move(e));
+          ++matched;
+        }
+      if (matched == 0) diag_.add(who(n.spec) + ": input '" + w.port + "': the pattern '" + w.stream + "' matches no stream", w.where);
+    }
+    return out;
   }
 
   void check_inputs_fed() {
@@ -246,17 +310,18 @@ class Validator {
     for (const auto& n : graph_.nodes) {
       if (!n.type) continue;
       const auto& ins = n.type->contract.inputs();
-      for (size_t p = 0; p < ins.size(); ++p) {
-        const int s = n.input_streams[p];
+      for (size_t slot = 0; slot < n.input_streams.size(); ++slot) {
+        const PortSpec& port = ins[n.slot_port[slot]];
+        const int s = n.input_streams[slot];
         if (s < 0) {
-          if (!ins[p].optional)
-            diag_.add(who(n.spec) + ": input '" + ins[p].name + "' (" + ins[p].type + ") is fed by no stream",
+          if (!port.optional)
+            diag_.add(who(n.spec) + ": input '" + port.name + "' (" + port.type + ") is fed by no stream",
                       n.spec.where);
           continue;
         }
         if (graph_.streams[s].producer.node < 0) {
-          const Wire& w = wire_of(n.spec.inputs, ins[p].name);
-          diag_.add(who(n.spec) + ": input '" + ins[p].name + "' reads stream '" + graph_.streams[s].name +
+          const Wire& w = wire_of(n.spec.inputs, port.name);
+          diag_.add(who(n.spec) + ": input '" + port.name + "' reads stream '" + graph_.streams[s].name +
                         "', which no node produces" + did_you_mean(graph_.streams[s].name, produced),
                     w.where);
         }
@@ -283,7 +348,7 @@ class Validator {
                   wire_of(prod.spec.outputs, out.name).where);
       for (const auto& c : s.consumers) {
         const auto& cons = graph_.nodes[c.node];
-        const PortSpec& in = cons.type->contract.inputs()[c.port];
+        const PortSpec& in = cons.type->contract.inputs()[cons.slot_port[c.port]];
         if (in.type != out.type && in.type != "Any")
           diag_.add(who(cons.spec) + ": input '" + in.name + "' expects " + in.type + " but stream '" + s.name +
                         "' carries " + out.type + " (from node '" + prod.spec.id + "' output '" + out.name + "')",
@@ -300,7 +365,7 @@ class Validator {
         if (cons.type->contract.is_evaluation()) continue;
         diag_.add(who(cons.spec) + " (" + cons.type->contract.type() + ") reads ground-truth stream '" + s.name +
                       "' (" + s.type->name + "); only evaluation nodes (eval.*) may see ground truth",
-                  wire_of(cons.spec.inputs, cons.type->contract.inputs()[c.port].name).where);
+                  wire_of(cons.spec.inputs, cons.type->contract.inputs()[cons.slot_port[c.port]].name).where);
       }
     }
   }
@@ -372,6 +437,7 @@ class Validator {
 
   Diagnostics& diag_;
   ValidatedGraph graph_;
+  std::vector<std::string> produced_;  // lazily, for `*` patterns
 };
 
 }  // namespace

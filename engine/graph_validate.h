@@ -19,7 +19,8 @@ namespace grounded {
 
 struct StreamEnd {
   int node = -1;  // index into ValidatedGraph::nodes
-  int port = -1;  // index into the contract's inputs or outputs
+  int port = -1;  // producer: index into the contract's outputs; consumer: the node's input slot
+  std::shared_ptr<const WireFilter> filter;  // consumer: packets it may see (null = all)
 };
 
 struct StreamInfo {
@@ -33,7 +34,11 @@ struct NodeInstance {
   NodeSpec spec;
   const NodeType* type = nullptr;
   nlohmann::json params = nlohmann::json::object();  // every declared param, defaults filled
-  std::vector<int> input_streams;                     // per contract input; -1 = unwired
+  // Input slots: slot p < contract.inputs().size() is contract input p (its first stream, -1 =
+  // unwired); the further streams of `many` inputs take the slots after those.
+  std::vector<int> input_streams;                     // per slot: stream index, -1 = unwired
+  std::vector<int> slot_port;                         // per slot: contract input index
+  std::vector<std::vector<int>> port_slots;           // per contract input: its wired slots in order
   std::vector<int> output_streams;                    // per contract output; -1 = unwired
 };
 

@@ -71,6 +71,16 @@ class Context {
   const T& input(std::string_view name) const {
     return packet(name).get<T>();
   }
+  // A `many` input (Contract::input_many): its streams in wiring order, 0..input_count-1.
+  size_t input_count(std::string_view input) const;
+  bool has(std::string_view input, size_t index) const;
+  const Packet& packet(std::string_view input, size_t index) const;
+  template <class T>
+  const T& input(std::string_view name, size_t index) const {
+    return packet(name, index).get<T>();
+  }
+  // The name of the stream wired to input `index` (e.g. to key results by stream).
+  const std::string& input_stream(std::string_view input, size_t index) const;
 
   // --- outputs ---------------------------------------------------------------
   // Timestamps on one stream must strictly increase. Without an explicit time
@@ -113,6 +123,9 @@ class Context {
   void parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_t)>& body) const;
   int threads() const;
 
+  // Simulated seconds this node advanced a simulation by (a sim-bound source):
+  // summed over nodes into results.json provenance `sim_s`, beside `wall_s`.
+  void add_simulated_seconds(double seconds);
   // A note for the user on stderr (progress-style, not for results).
   void note(const std::string& text) const;
 

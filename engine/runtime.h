@@ -41,6 +41,7 @@ struct NodeRuntime {
   std::mt19937_64 rng;
   std::optional<Error> error;  // a contract violation seen inside the task
   int idle_source_steps = 0;
+  double simulated_s = 0;  // what the node simulated (Context::add_simulated_seconds)
 };
 
 }  // namespace grounded::detail

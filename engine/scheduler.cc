@@ -109,8 +109,11 @@ class Run {
   }
 
   void collect_results() {
-    for (const auto& rt : nodes_)
+    report_.simulated_s = 0;
+    for (const auto& rt : nodes_) {
       if (!rt.result.is_null()) report_.results[rt.inst->spec.id] = rt.result;
+      report_.simulated_s += rt.simulated_s;
+    }
   }
 
  private:
@@ -156,9 +159,11 @@ class Run {
   std::vector<Task> plan_round() {
     std::vector<Task> tasks;
     std::vector<int> waiting_sources;
+    const bool interrupted = options_.interrupt && options_.interrupt->load();
     for (auto& rt : nodes_) {
       if (rt.closed) continue;
       if (rt.inst->type->contract.is_source()) {
+        if (interrupted && !rt.stopped) rt.stopped = true, report_.interrupted = true;
         if (rt.stopped)
           tasks.emplace_back(rt.index, TaskKind::Close);
         else if (!throttled(rt))
@@ -247,7 +252,8 @@ class Run {
         streams_[s].bound = packet.timestamp() + 1;
         report_.packets_per_stream[s]++;
         if (options_.observer) GROUNDED_RETURN_IF_ERROR(options_.observer(s, packet));
-        for (const auto& c : graph_.streams[s].consumers) nodes_[c.node].queues[c.port].push_back(packet);
+        for (const auto& c : graph_.streams[s].consumers)
+          if (!c.filter || c.filter->matches(packet.shared_meta().get())) nodes_[c.node].queues[c.port].push_back(packet);
       }
       rt.pending[port].clear();
     }
@@ -283,11 +289,11 @@ class Run {
       if (rt.closed) continue;
       text += " node '" + rt.inst->spec.id + "' waits on";
       const auto& ins = rt.inst->type->contract.inputs();
-      for (size_t p = 0; p < ins.size(); ++p) {
+      for (size_t p = 0; p < rt.inst->input_streams.size(); ++p) {
         const int s = rt.inst->input_streams[p];
         if (s < 0 || streams_[s].closed) continue;
         const auto& prod = graph_.nodes[graph_.streams[s].producer.node];
-        text += " input '" + ins[p].name + "' (stream '" + graph_.streams[s].name + "' from '" + prod.spec.id +
+        text += " input '" + ins[rt.inst->slot_port[p]].name + "' (stream '" + graph_.streams[s].name + "' from '" + prod.spec.id +
                 "', " + std::to_string(rt.queues[p].size()) + " queued, next at >= " +
                 std::to_string(streams_[s].bound) + " ns);";
       }

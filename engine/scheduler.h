@@ -16,6 +16,7 @@
 // nothing else can run.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -41,6 +42,9 @@ struct RunOptions {
   std::map<std::string, std::function<std::unique_ptr<Node>()>> node_overrides;
   // Sees every packet committed to a stream, in the deterministic order.
   std::function<Status(int stream, const Packet&)> observer;
+  // Set (e.g. by a SIGINT handler) to end the run early but cleanly: every source is stopped,
+  // what they emitted flows through the graph, every node closes and results are written.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct NodeStats {
@@ -53,6 +57,8 @@ struct RunReport {
   std::vector<uint64_t> packets_per_stream;
   std::vector<NodeStats> node_stats;  // per node, graph order
   uint64_t rounds = 0;
+  double simulated_s = 0;
+  bool interrupted = false;  // RunOptions::interrupt stopped the sources  // sum of the nodes' Context::add_simulated_seconds
 };
 
 // Runs the graph to completion. On a node failure or a stall the run stops

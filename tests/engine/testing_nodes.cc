@@ -180,6 +180,26 @@ class Idle : public Node {
 };
 GROUNDED_REGISTER_NODE(Idle);
 
+// Sums each stream of a `many` input; results: {stream name: sum}.
+class SumMany : public Node {
+ public:
+  static Contract contract() {
+    return Contract("test.SumMany", "sums each of several streams")
+        .input_many("in", "Int64", "values")
+        .param_float("simulated_s", 0.0, "reported as simulated seconds per packet");
+  }
+  Status process(Context& ctx) override {
+    for (size_t i = 0; i < ctx.input_count("in"); ++i) {
+      if (!ctx.has("in", i)) continue;
+      auto& r = ctx.result()[ctx.input_stream("in", i)];
+      r = r.is_null() ? ctx.input<int64_t>("in", i) : r.get<int64_t>() + ctx.input<int64_t>("in", i);
+      ctx.add_simulated_seconds(ctx.param<double>("simulated_s"));
+    }
+    return {};
+  }
+};
+GROUNDED_REGISTER_NODE(SumMany);
+
 class TruthSource : public Node {
  public:
   static Contract contract() {
