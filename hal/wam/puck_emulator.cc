@@ -19,8 +19,8 @@ bool is_hand(int id) { return id >= kFirstHandPuck && id <= kLastHandPuck; }
 double hand_ratio(int id) { return id == kLastHandPuck ? kSpreadRatio : kInnerRatio; }
 }  // namespace
 
-PuckEmulator::PuckEmulator(VirtualCanBus& bus, ArmPlant& plant, PuckEmulatorOptions options)
-    : bus_(bus), plant_(plant), options_(std::move(options)) {
+PuckEmulator::PuckEmulator(VirtualCanBus& bus, ArmPlant& plant, PuckEmulatorOptions options, HandPlant* hand)
+    : bus_(bus), plant_(plant), hand_plant_(hand), options_(std::move(options)) {
   if (options_.wake_time_ns <= 0 || options_.reply_latency_ns < 0 || options_.heartbeat_period_ns <= 0 ||
       options_.physics_period_ns <= 0)
     throw std::invalid_argument("PuckEmulatorOptions: wake_time_ns, heartbeat_period_ns and physics_period_ns must be > 0");
@@ -249,6 +249,12 @@ void PuckEmulator::handle(Puck& p, const CanFrame& f, std::int64_t t) {
       return;
     case prop::CMD:
       if (!is_hand(p.id)) return;
+      if (hand_plant_) {
+        if (m.value == hand_cmd::CLOSE) hand_plant_->close();
+        if (m.value == hand_cmd::OPEN || m.value == hand_cmd::HI) hand_plant_->open();
+        p.props[prop::MODE] = mode::TRAPEZOIDAL;
+        return;
+      }
       if (m.value == hand_cmd::CLOSE && p.id != kLastHandPuck) start_finger_move(p, kInnerClosed, options_.finger_close_speed);
       if (m.value == hand_cmd::OPEN && p.id != kLastHandPuck) start_finger_move(p, 0.0, options_.finger_open_speed);
       if (m.value == hand_cmd::HI) start_finger_move(p, 0.0, options_.finger_open_speed);
@@ -284,6 +290,19 @@ std::int64_t PuckEmulator::next_wakeup_ns() const {
 
 void PuckEmulator::step_hand(double dt) {
   if (!options_.with_hand) return;
+  if (hand_plant_) {
+    const Eigen::Vector4d a = hand_plant_->angles();
+    const bool moving = hand_plant_->moving();
+    for (int k = 0; k < 4; ++k) {
+      Puck& p = pucks_[kFirstHandPuck + k];
+      p.angle = a[k];
+      if (k == 3) continue;
+      p.stalled = !moving && hand_plant_->stalled(k);
+      p.props[prop::MODE] = moving ? mode::TRAPEZOIDAL : p.stalled ? mode::PID : mode::IDLE;
+      p.props[prop::SG] = p.stalled ? p.props[prop::MT] : 0;
+    }
+    return;
+  }
   for (int id = kFirstHandPuck; id <= kLastHandPuck; ++id) {
     Puck& p = pucks_[id];
     if (p.props[prop::MODE] != mode::TRAPEZOIDAL) continue;

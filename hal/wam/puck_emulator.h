@@ -20,7 +20,8 @@
 //
 // Hand pucks: CMD HI / CLOSE / OPEN, E + MODE 5 (trapezoidal), MT (max torque). Fingers move at
 // a fixed speed; a finger closing onto an object (object_at_inner_rad) stalls there, reports
-// MODE 3 (holding) and SG = MT. A finger that arrived reports MODE 0.
+// MODE 3 (holding) and SG = MT. A finger that arrived reports MODE 0. A HandPlant, if given,
+// moves the fingers instead (CLOSE / OPEN forwarded; angles, moving and stalls read back).
 //
 // Deterministic (no randomness at all). Not thread-safe. Bus and plant must outlive it.
 #pragma once
@@ -31,6 +32,7 @@
 #include <string>
 
 #include "hal/wam/arm_plant.h"
+#include "hal/wam/hand_plant.h"
 #include "hal/wam/virtual_can_bus.h"
 
 namespace grounded::hal::wam {
@@ -54,7 +56,8 @@ struct PuckEmulatorOptions {
 class PuckEmulator : public VirtualNode {
  public:
   // Attaches itself to the bus. Throws std::invalid_argument for non-positive periods or times.
-  PuckEmulator(VirtualCanBus& bus, ArmPlant& plant, PuckEmulatorOptions options = {});
+  // hand: drives the fingers instead of the built-in model (not owned; nullptr: built-in).
+  PuckEmulator(VirtualCanBus& bus, ArmPlant& plant, PuckEmulatorOptions options = {}, HandPlant* hand = nullptr);
 
   // The pendant.
   void shift_activate();
@@ -105,6 +108,7 @@ class PuckEmulator : public VirtualNode {
 
   VirtualCanBus& bus_;
   ArmPlant& plant_;
+  HandPlant* hand_plant_ = nullptr;
   PuckEmulatorOptions options_;
   int index_ = -1;
   std::map<int, Puck> pucks_;  // arm 1-7, hand 11-14

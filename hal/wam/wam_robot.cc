@@ -86,11 +86,11 @@ class WamRobot::WamHand : public Hand {
       if (h.mode[k] == mode::TRAPEZOIDAL || h.mode[k] == mode::VELOCITY) return false;
     return true;
   }
-  // As the sim binding: closing, and at least two inner joints stopped 20 degrees or more short of
-  // their 140-degree closed limit.
+  // As the sim binding: closing, and at least two inner joints 20 degrees or more short of their
+  // 140-degree closed limit (meaningful once settled(), as hal::Hand says).
   bool grasp_succeeded() const override {
     const HandState& h = driver_.hand();
-    if (!h.closing || !settled()) return false;
+    if (!h.closing) return false;
     int stalled = 0;
     for (int i = 2; i <= 4; ++i) stalled += h.positions[i] < 120.0 * M_PI / 180.0 ? 1 : 0;
     return stalled >= 2;

@@ -2,6 +2,8 @@
 // and end where the same behaviour ends on the sim binding, within stated tolerances.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "hal/behaviours/object_behaviours.h"
 #include "hal/sim/sim_robot.h"
 #include "hal/wam/socket_can_bus.h"
@@ -120,6 +122,29 @@ TEST(WamRobot, ADriverFaultStopsTheSessionWithAClearError) {
   }
   EXPECT_THROW(wam.arm().move_joints(sim::WamModel::ready_pose(), 1.0), WamFault);
   rig.expect_commanded_safe();
+}
+
+}  // namespace
+}  // namespace grounded::hal::wam
+
+namespace grounded::hal::wam {
+namespace {
+
+// Same calls, same bits: the emulated stack has no randomness and no wall clock.
+TEST(WamRobot, EmulatedRunsAreBitIdentical) {
+  auto run = [] {
+    std::unique_ptr<Robot> robot = make_wam_robot("emulated");
+    move_right(*robot);
+    robot->hand().close();
+    robot->wait(0.5);
+    std::vector<double> out;
+    for (const ProprioSample& s : robot->proprioception().drain())
+      for (int i = 0; i < 7; ++i) out.insert(out.end(), {s.q[i], s.dq[i], s.tau[i]});
+    return out;
+  };
+  const std::vector<double> a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
 }
 
 }  // namespace
