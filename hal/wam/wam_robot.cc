@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "hal/wam/puck_emulator.h"
+#include "hal/wam/sim_world_plant.h"
 #include "hal/wam/socket_can_bus.h"
 
 namespace grounded::hal::wam {
@@ -153,18 +154,30 @@ struct EmulatedRig {
   RigidArmPlant plant;
   PuckEmulator emulator{bus, plant};
 };
+struct EmulatedWorldRig {
+  explicit EmulatedWorldRig(sim::World& world) : plant(world), emulator(bus, plant, {}, &plant) {}
+  VirtualCanBus bus;
+  SimWorldPlant plant;
+  PuckEmulator emulator;
+};
+// Starts the robot on the rig's bus, presses the emulated pendant's Shift-Activate.
+template <typename Rig>
+std::unique_ptr<Robot> start_emulated(std::shared_ptr<Rig> rig) {
+  auto robot = std::make_unique<WamRobot>(rig->bus);
+  robot->keep_alive(rig);
+  rig->emulator.shift_activate();
+  if (!robot->wait_for_activation(0.1)) throw WamFault("make_wam_robot: the emulated safety module did not activate");
+  return robot;
+}
 }  // namespace
+
+std::unique_ptr<Robot> make_emulated_wam_robot(sim::World& world) {
+  return start_emulated(std::make_shared<EmulatedWorldRig>(world));
+}
 
 std::unique_ptr<Robot> make_wam_robot(const std::string& spec) {
   if (spec.empty()) throw std::invalid_argument("make_wam_robot: empty spec (want \"emulated\" or a CAN interface such as \"can0\")");
-  if (spec == "emulated") {
-    auto rig = std::make_shared<EmulatedRig>();
-    auto robot = std::make_unique<WamRobot>(rig->bus);
-    robot->keep_alive(rig);
-    rig->emulator.shift_activate();  // the emulated operator at the pendant
-    if (!robot->wait_for_activation(0.1)) throw WamFault("make_wam_robot: the emulated safety module did not activate");
-    return robot;
-  }
+  if (spec == "emulated") return start_emulated(std::make_shared<EmulatedRig>());
   auto bus = std::make_shared<SocketCanBus>(spec);
   auto robot = std::make_unique<WamRobot>(*bus);
   robot->keep_alive(bus);

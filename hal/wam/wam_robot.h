@@ -19,6 +19,7 @@
 
 #include "hal/interfaces/robot.h"
 #include "hal/wam/wam_driver.h"
+#include "sim/world/world.h"
 
 namespace grounded::hal::wam {
 
@@ -75,5 +76,10 @@ class WamRobot : public Robot {
 // Throws std::invalid_argument for an empty spec, CanBusError if the interface cannot be opened,
 // WamFault if the WAM does not start.
 std::unique_ptr<Robot> make_wam_robot(const std::string& spec);
+
+// "emulated" inside a simulation the caller owns (a session whose experimenter resets `world`):
+// the same stack, with the puck emulator's arm and hand in the world (SimWorldPlant), activated
+// like make_wam_robot("emulated"). The world must outlive the robot. Throws as make_wam_robot.
+std::unique_ptr<Robot> make_emulated_wam_robot(sim::World& world);
 
 }  // namespace grounded::hal::wam

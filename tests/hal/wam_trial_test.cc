@@ -13,6 +13,7 @@
 #include "hal/sim/sim_robot.h"
 #include "hal/wam/sim_world_plant.h"
 #include "hal/wam/wam_robot.h"
+#include "sim/robot/robot.h"
 #include "sim/world/experimenter.h"
 #include "tests/hal/wam/rig.h"
 
@@ -96,6 +97,18 @@ TEST(WamTrial, Chapter5DropThroughTheBusMatchesTheSimBinding) {
   testing::Rig check_only;  // reuse the assertion: hand it this trial's frames
   check_only.host_frames = sent;
   check_only.expect_every_torque_frame_within_limits(wam.driver());
+}
+
+TEST(WamTrial, FactoryOverACallersWorldMovesItsArm) {
+  Scene scene;
+  std::unique_ptr<Robot> robot = make_emulated_wam_robot(scene.world);
+  Eigen::VectorXd q = sim::WamModel::ready_pose();
+  q[0] += 0.2;
+  robot->arm().move_joints(q, 1.0);
+  ASSERT_TRUE(robot->wait_until_arrived(2.0));
+  robot->wait(0.2);
+  // The world's own arm went there too (through the emulator's plant and the sim's servo).
+  EXPECT_LT((scene.world.robot().arm(0).joint_positions() - sim::Vector7d(q)).cwiseAbs().maxCoeff(), 0.01);
 }
 
 }  // namespace
