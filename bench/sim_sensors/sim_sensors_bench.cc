@@ -51,6 +51,26 @@ void BM_DepthOnlyPass(benchmark::State& state) {
 }
 BENCHMARK(BM_DepthOnlyPass)->Unit(benchmark::kMillisecond);
 
+// The ZCam's depth model alone (edges, dropout, additive noise) on a 320x240 depth image.
+void BM_DepthNoise320x240(benchmark::State& state) {
+  CameraModel cam;
+  cam.width = 320, cam.height = 240, cam.fx = cam.fy = 262.5, cam.cx = 159.5, cam.cy = 119.5;
+  cam.world_from_camera = demo_head_camera_pose();
+  Rasterizer r;
+  RenderOptions ro;
+  ro.colour = false;
+  const cv::Mat clean = r.render(demo_tabletop_scene(), cam, ro).depth.clone();
+  const DepthNoise noise(DepthNoiseOptions{}, 7);
+  cv::Mat depth;
+  std::uint64_t frame = 0;
+  for (auto _ : state) {
+    clean.copyTo(depth);
+    noise.apply(clean, depth, frame++);
+    benchmark::DoNotOptimize(depth.data);
+  }
+}
+BENCHMARK(BM_DepthNoise320x240)->Unit(benchmark::kMicrosecond);
+
 // One simulated second of a block rattling in a plastic bucket (an impact every ~30 ms, both
 // bodies ringing) with sliding in between, pushed step by step as the physics would, plus room
 // noise. Counter sim_s_per_wall_s is the real-time factor.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -85,15 +86,63 @@ cv::Mat depth_edges(const cv::Mat& clean, const DepthNoiseOptions& o) {
   cv::Mat edges(h, w, CV_8U, cv::Scalar(0));
   // Mark both pixels of every horizontal and vertical neighbour pair that straddles a
   // discontinuity (or a valid/missing boundary).
-  const auto differs = [jump](float a, float b) { return (a == 0) != (b == 0) || std::fabs(a - b) > jump; };
+  // Branch-free (a mark is 0 or 255, OR-ed in, so the order of the pairs does not matter); the
+  // SSE2 loops compute the same float comparisons four pairs at a time.
+  const auto differs = [jump](float a, float b) -> std::uint8_t {
+    return static_cast<std::uint8_t>(-static_cast<int>(((a == 0) != (b == 0)) | (std::fabs(a - b) > jump)));
+  };
+#if defined(__SSE2__)
+  const __m128 zero = _mm_setzero_ps(), sign = _mm_set1_ps(-0.f), vjump = _mm_set1_ps(jump);
+  const auto differs4 = [&](const float* a, const float* b) {  // 4 marks as bytes of an int
+    const __m128 va = _mm_loadu_ps(a), vb = _mm_loadu_ps(b);
+    const __m128 zeros = _mm_xor_ps(_mm_cmpeq_ps(va, zero), _mm_cmpeq_ps(vb, zero));
+    const __m128 far = _mm_cmpgt_ps(_mm_andnot_ps(sign, _mm_sub_ps(va, vb)), vjump);
+    const __m128i m = _mm_castps_si128(_mm_or_ps(zeros, far));
+    const __m128i words = _mm_packs_epi32(m, m);
+    return static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packs_epi16(words, words)));
+  };
+  const auto mark4 = [](std::uint8_t* e, std::uint32_t marks) {
+    std::uint32_t v;
+    std::memcpy(&v, e, 4);
+    v |= marks;
+    std::memcpy(e, &v, 4);
+  };
+#endif
   for (int r = 0; r < h; ++r) {
     const float* d = clean.ptr<float>(r);
-    const float* below = r + 1 < h ? clean.ptr<float>(r + 1) : nullptr;
     std::uint8_t* e = edges.ptr<std::uint8_t>(r);
-    std::uint8_t* e_below = r + 1 < h ? edges.ptr<std::uint8_t>(r + 1) : nullptr;
-    for (int c = 0; c < w; ++c) {
-      if (c + 1 < w && differs(d[c], d[c + 1])) e[c] = e[c + 1] = 255;
-      if (below && differs(d[c], below[c])) e[c] = e_below[c] = 255;
+    int c = 0;  // horizontal pairs (c, c + 1)
+#if defined(__SSE2__)
+    // Pixel p is marked by pair (p - 1, p) or (p, p + 1): one store per four pixels (two
+    // overlapping ones would stall on store-to-load forwarding).
+    std::uint32_t carry = 0;  // the mark the last pair of the previous group puts on pixel c
+    for (; c + 5 <= w; c += 4) {
+      const std::uint32_t m = differs4(d + c, d + c + 1);
+      mark4(e + c, m | (m << 8) | carry);
+      carry = m >> 24;
+    }
+    if (carry) e[c] |= static_cast<std::uint8_t>(carry);  // the loop ran: c < w
+#endif
+    for (; c + 1 < w; ++c) {
+      const std::uint8_t m = differs(d[c], d[c + 1]);
+      e[c] |= m;
+      e[c + 1] |= m;
+    }
+    if (r + 1 == h) break;
+    const float* below = clean.ptr<float>(r + 1);
+    std::uint8_t* e_below = edges.ptr<std::uint8_t>(r + 1);
+    c = 0;  // vertical pairs (r, r + 1)
+#if defined(__SSE2__)
+    for (; c + 4 <= w; c += 4) {
+      const std::uint32_t m = differs4(d + c, below + c);
+      mark4(e + c, m);
+      mark4(e_below + c, m);
+    }
+#endif
+    for (; c < w; ++c) {
+      const std::uint8_t m = differs(d[c], below[c]);
+      e[c] |= m;
+      e_below[c] |= m;
     }
   }
   if (o.edge_width_px > 1) {
