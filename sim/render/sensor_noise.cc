@@ -183,22 +183,39 @@ void DepthNoise::apply(const cv::Mat& clean, cv::Mat& depth, std::uint64_t frame
   const cv::Mat edges = depth_edges(clean, options_);
   const std::uint64_t frame_base = frame * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
   const std::uint64_t dropout_stream = stream_base(seed_, kStreamDropout);
+  const auto noisy_pixel = [&](float* d, const std::uint8_t* e, const float* noise, int c, std::uint64_t row_base) {
+    if (d[c] == 0) return;  // nothing to measure: stays missing
+    if (e[c] && unit_double(mix64(dropout_stream ^ (row_base + static_cast<std::uint64_t>(c)))) < options_.edge_dropout) {
+      d[c] = 0;
+      return;
+    }
+    d[c] = std::max(1e-4f, d[c] + noise[c]);
+  };
   for (int r = 0; r < h; ++r) {
     float* d = depth.ptr<float>(r);
     const std::uint8_t* e = edges.ptr<std::uint8_t>(r);
     const std::uint64_t bits = stream_key(seed_, kStreamDepthRows, frame * 65536u + static_cast<std::uint64_t>(r));
     const float* noise = table_.data() + bits % (kTableSize - static_cast<std::size_t>(w));
-    for (int c = 0; c < w; ++c) {
-      if (d[c] == 0) continue;  // nothing to measure: stays missing
-      if (e[c]) {
-        const std::uint64_t pixel = frame_base + static_cast<std::uint64_t>(r) * w + c;
-        if (unit_double(mix64(dropout_stream ^ pixel)) < options_.edge_dropout) {
-          d[c] = 0;
-          continue;
-        }
+    const std::uint64_t row_base = frame_base + static_cast<std::uint64_t>(r) * w;  // pixel index of column 0
+    int c = 0;
+#if defined(__SSE2__)
+    // Groups of four without an edge pixel: the scalar loop's operations, branch-free (a missing
+    // pixel keeps its value; max(x, 1e-4) picks 1e-4 unless x > 1e-4, as std::max(1e-4f, x)).
+    const __m128 zero = _mm_setzero_ps(), floor_m = _mm_set1_ps(1e-4f);
+    for (; c + 4 <= w; c += 4) {
+      std::uint32_t marks;
+      std::memcpy(&marks, e + c, 4);
+      if (marks) {
+        for (int k = c; k < c + 4; ++k) noisy_pixel(d, e, noise, k, row_base);
+        continue;
       }
-      d[c] = std::max(1e-4f, d[c] + noise[c]);
+      const __m128 v = _mm_loadu_ps(d + c);
+      const __m128 present = _mm_cmpneq_ps(v, zero);
+      const __m128 n = _mm_max_ps(_mm_add_ps(v, _mm_loadu_ps(noise + c)), floor_m);
+      _mm_storeu_ps(d + c, _mm_or_ps(_mm_and_ps(present, n), _mm_andnot_ps(present, v)));
     }
+#endif
+    for (; c < w; ++c) noisy_pixel(d, e, noise, c, row_base);
   }
 }
 
