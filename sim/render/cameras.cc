@@ -19,9 +19,9 @@ cv::Mat render_colour(Rasterizer& rasterizer, const SceneView& scene, const Came
     ro.light_scale = g.light;
     ro.ambient_scale = g.ambient;
   }
-  cv::Mat colour = rasterizer.render(scene, camera, ro).colour;
-  if (add_noise) pixel_noise.apply(colour, frame);
-  return colour;
+  if (add_noise)
+    ro.colour_row_filter = [&](int row, std::uint8_t* bgr) { pixel_noise.apply_row(bgr, 3 * camera.width, frame, row); };
+  return rasterizer.render(scene, camera, ro).colour;
 }
 
 }  // namespace
@@ -99,6 +99,10 @@ RgbdFrame ZCam::capture(const SceneView& scene, const Eigen::Isometry3d& pose, s
     const LightingGains g = lighting_jitter(options_.colour_noise, options_.seed ^ kColourSeedSalt, frame);
     ro.light_scale = g.light;
     ro.ambient_scale = g.ambient;
+    const int row_bytes = 3 * colour_cam.width;
+    ro.colour_row_filter = [this, row_bytes, frame](int row, std::uint8_t* bgr) {
+      colour_noise_.apply_row(bgr, row_bytes, frame, row);
+    };
   }
   cv::Mat clean;
   if (const int k = depth_stride()) {
@@ -114,10 +118,8 @@ RgbdFrame ZCam::capture(const SceneView& scene, const Eigen::Isometry3d& pose, s
     depth_only.colour = false;
     clean = rasterizer_.render(scene, depth_camera(pose), depth_only).depth;
   }
-  if (options_.add_noise) {
-    colour_noise_.apply(out.colour, frame);
-    depth_noise_.apply(clean, clean, frame);  // in place: the edges are found before any pixel changes
-  }
+  // The colour noise was added row by row as the image was written (colour_row_filter).
+  if (options_.add_noise) depth_noise_.apply(clean, clean, frame);  // in place: edges are found first
   out.depth = clean;
   return out;
 }

@@ -327,6 +327,13 @@ void read_depth(const float* inverse_depth, int k, int n, float far_inv, float* 
       const __m128 z = _mm_loadu_ps(inverse_depth + c);
       _mm_storeu_ps(depth + c, _mm_and_ps(_mm_cmpgt_ps(z, far), _mm_div_ps(one, z)));
     }
+  } else if (k == 2) {  // the ZCam: every other entry (reads at most one past the row: padding)
+    const __m128 one = _mm_set1_ps(1.f), far = _mm_set1_ps(far_inv);
+    for (; c + 4 <= n; c += 4) {
+      const __m128 z = _mm_shuffle_ps(_mm_loadu_ps(inverse_depth + 2 * c), _mm_loadu_ps(inverse_depth + 2 * c + 4),
+                                      _MM_SHUFFLE(2, 0, 2, 0));
+      _mm_storeu_ps(depth + c, _mm_and_ps(_mm_cmpgt_ps(z, far), _mm_div_ps(one, z)));
+    }
   }
 #endif
   for (; c < n; ++c) {
@@ -566,7 +573,16 @@ RenderedImages Rasterizer::render(const SceneView& scene, const CameraModel& cam
     const std::uint32_t background =
         pack_bgr({encode(bg.z(), options.srgb), encode(bg.y(), options.srgb), encode(bg.x(), options.srgb)});
     out.colour = frames_.make(h, w, CV_8UC3);
-    write_bgr(colour_.data(), inverse_depth_.data(), far_inv, background, pixels, out.colour.ptr<std::uint8_t>());
+    if (options.colour_row_filter) {
+      for (int r = 0; r < h; ++r) {
+        const std::size_t at = static_cast<std::size_t>(r) * w;
+        std::uint8_t* row = out.colour.ptr<std::uint8_t>(r);
+        write_bgr(colour_.data() + at, inverse_depth_.data() + at, far_inv, background, static_cast<std::size_t>(w), row);
+        options.colour_row_filter(r, row);
+      }
+    } else {
+      write_bgr(colour_.data(), inverse_depth_.data(), far_inv, background, pixels, out.colour.ptr<std::uint8_t>());
+    }
   }
   if (options.body_ids) {
     out.body_id = frames_.make(h, w, CV_32S);

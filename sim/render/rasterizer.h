@@ -23,6 +23,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -46,6 +47,10 @@ struct RenderOptions {
   // depth pixel (u, v) is the z-buffer at image pixel (k u, k v), the same value a full-size
   // depth image holds there (the ZCam's registered 320x240 depth from its 640x480 pass: k = 2).
   int depth_stride = 1;
+  // Called on each colour row right after it is written, while it is still in cache, with the
+  // row index and its 3 * width BGR bytes (the cameras add their pixel noise here, saving a pass
+  // over the image). Empty: none.
+  std::function<void(int row, std::uint8_t* bgr)> colour_row_filter;
 };
 
 struct RenderedImages {

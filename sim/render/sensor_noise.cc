@@ -52,28 +52,28 @@ ColourNoise::ColourNoise(const ColourNoiseOptions& o, std::uint64_t seed) : seed
 
 void ColourNoise::apply(cv::Mat& bgr, std::uint64_t frame) const {
   check(bgr.type() == CV_8UC3, "colour image", "must be CV_8UC3");
+  for (int r = 0; r < bgr.rows; ++r) apply_row(bgr.ptr<std::uint8_t>(r), bgr.cols * 3, frame, r);
+}
+
+void ColourNoise::apply_row(std::uint8_t* p, int n, std::uint64_t frame, int row) const {
   if (!enabled_) return;
-  const int n = bgr.cols * 3;
-  check(static_cast<std::size_t>(n) < kTableSize / 2, "colour image", "too wide for the noise table");
-  for (int r = 0; r < bgr.rows; ++r) {
-    const std::uint64_t bits = stream_key(seed_, kStreamColourRows, frame * 65536u + static_cast<std::uint64_t>(r));
-    const std::size_t offset = bits % (kTableSize - static_cast<std::size_t>(n));
-    const std::uint8_t* plus = plus_.data() + offset;
-    const std::uint8_t* minus = minus_.data() + offset;
-    std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
-    int i = 0;
+  check(n >= 0 && static_cast<std::size_t>(n) < kTableSize / 2, "colour image", "too wide for the noise table");
+  const std::uint64_t bits = stream_key(seed_, kStreamColourRows, frame * 65536u + static_cast<std::uint64_t>(row));
+  const std::size_t offset = bits % (kTableSize - static_cast<std::size_t>(n));
+  const std::uint8_t* plus = plus_.data() + offset;
+  const std::uint8_t* minus = minus_.data() + offset;
+  int i = 0;
 #if defined(__SSE2__)
-    for (; i + 16 <= n; i += 16) {
-      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
-      const __m128i up = _mm_adds_epu8(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(plus + i)));
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i),
-                       _mm_subs_epu8(up, _mm_loadu_si128(reinterpret_cast<const __m128i*>(minus + i))));
-    }
+  for (; i + 16 <= n; i += 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
+    const __m128i up = _mm_adds_epu8(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(plus + i)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p + i),
+                     _mm_subs_epu8(up, _mm_loadu_si128(reinterpret_cast<const __m128i*>(minus + i))));
+  }
 #endif
-    for (; i < n; ++i) {
-      const int up = std::min(255, p[i] + plus[i]);
-      p[i] = static_cast<std::uint8_t>(std::max(0, up - minus[i]));
-    }
+  for (; i < n; ++i) {
+    const int up = std::min(255, p[i] + plus[i]);
+    p[i] = static_cast<std::uint8_t>(std::max(0, up - minus[i]));
   }
 }
 

@@ -43,6 +43,9 @@ class ColourNoise {
  public:
   explicit ColourNoise(const ColourNoiseOptions& options, std::uint64_t seed);
   void apply(cv::Mat& bgr, std::uint64_t frame_index) const;
+  // The same for one row of `bytes` = 3 * width bytes (row `row` of frame `frame_index`): apply()
+  // is apply_row on every row, so a renderer may call it on each row as it writes it.
+  void apply_row(std::uint8_t* bgr_row, int bytes, std::uint64_t frame_index, int row) const;
 
  private:
   // 64 Ki precomputed noise values (from `seed`); each row of each frame reads the table from a
