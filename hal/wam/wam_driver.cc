@@ -354,8 +354,10 @@ void WamDriver::run_cycle() {
     tau = *torque_command_ + dynamics_.gravity_torques(q_);
   } else {
     advance_reference(dt);
-    tau = options_.kp.cwiseProduct(reference_ - q_) + options_.kd.cwiseProduct(reference_velocity_ - dq_) +
-          dynamics_.gravity_torques(q_);
+    const Vector7d model = options_.feedforward
+                               ? dynamics_.inverse_dynamics(q_, reference_velocity_, reference_acceleration_)
+                               : dynamics_.gravity_torques(q_);
+    tau = options_.kp.cwiseProduct(reference_ - q_) + options_.kd.cwiseProduct(reference_velocity_ - dq_) + model;
   }
   const Vector7d lim = options_.limits.max_torque;
   tau = tau.cwiseMax(-lim).cwiseMin(lim);
@@ -368,6 +370,7 @@ void WamDriver::run_cycle() {
 void WamDriver::reset_reference() {
   reference_ = target_ = q_;
   reference_velocity_.setZero();
+  reference_acceleration_.setZero();
 }
 
 void WamDriver::advance_reference(double dt) {
@@ -379,12 +382,14 @@ void WamDriver::advance_reference(double dt) {
     const double v = reference_velocity_[i];
     if (std::abs(e) <= std::abs(v) * dt && std::abs(v) <= a * dt * 2) {
       reference_[i] = target_[i];
+      reference_acceleration_[i] = -v / dt;
       reference_velocity_[i] = 0;
       continue;
     }
     const double stop_speed = std::sqrt(2 * a * std::abs(e));
     const double wanted = std::copysign(std::min(max_speed_, stop_speed), e);
     const double nv = v + std::clamp(wanted - v, -a * dt, a * dt);
+    reference_acceleration_[i] = (nv - v) / dt;
     reference_velocity_[i] = nv;
     reference_[i] += nv * dt;
   }

@@ -11,7 +11,8 @@
 // velocities by finite difference, low-passed at 180 rad/s (libbarrett's joint_velocity_filter);
 // joint-space PD about a reference moving towards the target on a per-joint trapezoidal profile
 // (bounded speed and acceleration; kp = wam7w.conf's 900/2500/600/500/50/50/8, kd see below) plus
-// gravity compensation (WamDynamics);
+// the model's torque for the reference motion (inverse dynamics: gravity compensation and, with
+// `feedforward`, the reference's inertial and Coriolis torques; WamDynamics);
 // torques clamped to the joint limits, converted to puck units (IPNM m2jp^T tau), clamped to
 // min(TL1, 8191) and sent packed to groups 1 and 2. One extra poll rides on each cycle in turn:
 // the safety module's MODE, then the hand's positions, MODEs and strain (group 5).
@@ -55,7 +56,8 @@ struct WamDriverOptions {
   // kd: damping ratio about 0.7 on the rigid model; libbarrett's (10, 20, 5, 2, 0.5, 0.5, 0.05)
   // lean on the real arm's joint friction, which the emulator does not have (docs/hal.md).
   Vector7d kd = (Vector7d() << 50, 100, 15, 15, 1.2, 1.2, 0.3).finished();  // N*m*s/rad
-  double max_acceleration = 5.0;                     // rad/s^2 of the reference (trapezoidal profile)
+  bool feedforward = true;                           // inverse-dynamics feedforward of the reference (else gravity only)
+  double max_acceleration = 40.0;                    // rad/s^2 of the reference (trapezoidal profile; the shake needs 32)
   double velocity_filter_rad_s = 180;                // low-pass corner of the joint velocity estimate
   JointLimits limits = wam_limits();
   double position_margin_rad = 0.05;                 // measured beyond a limit by more: fault; allowed [0, 0.2]
@@ -153,7 +155,8 @@ class WamDriver {
   int awaiting_node_ = -1, awaiting_property_ = -1;
   std::optional<std::int32_t> awaited_;
   Vector7d q_ = Vector7d::Zero(), dq_ = Vector7d::Zero(), tau_ = Vector7d::Zero();
-  Vector7d reference_ = Vector7d::Zero(), reference_velocity_ = Vector7d::Zero(), target_ = Vector7d::Zero();
+  Vector7d reference_ = Vector7d::Zero(), reference_velocity_ = Vector7d::Zero(), reference_acceleration_ = Vector7d::Zero();
+  Vector7d target_ = Vector7d::Zero();
   double max_speed_ = 1.0;
   std::optional<Vector7d> torque_command_;
   std::int64_t last_position_ns_ = 0, hand_command_ns_ = 0;

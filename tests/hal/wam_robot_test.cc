@@ -149,3 +149,39 @@ TEST(WamRobot, EmulatedRunsAreBitIdentical) {
 
 }  // namespace
 }  // namespace grounded::hal::wam
+
+namespace grounded::hal::wam {
+namespace {
+
+// Peak-to-peak of joints 1 and 6 over the proprioception of a behaviour.
+Eigen::Vector2d swing(Robot& robot) {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e9), hi = -lo;
+  for (const ProprioSample& s : robot.proprioception().drain()) {
+    const Eigen::Vector2d v(s.q[0], s.q[5]);
+    lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  }
+  return hi - lo;
+}
+
+// The shake (2 Hz, J1 +-0.12 rad, J6 +-0.20 rad, a target every 10 ms) swings the joints as far on
+// the wam binding as on the sim's: within 10 % of the sim's peak-to-peak.
+TEST(WamRobot, ShakeSwingsAsOnTheSimBinding) {
+  std::unique_ptr<Robot> wam = make_wam_robot("emulated");
+  wam->proprioception().drain();
+  shake(*wam);
+  const Eigen::Vector2d w = swing(*wam);
+
+  sim::World world;
+  SimRobotConfig c;
+  c.rig.zcam = c.rig.head_cameras = c.rig.microphone = false;
+  SimRobot sim_robot(world, c);
+  sim_robot.proprioception().drain();
+  shake(sim_robot);
+  const Eigen::Vector2d s = swing(sim_robot);
+  std::printf("shake peak-to-peak J1, J6: wam %.3f %.3f, sim %.3f %.3f rad\n", w[0], w[1], s[0], s[1]);
+  EXPECT_NEAR(w[0], s[0], 0.1 * s[0]);
+  EXPECT_NEAR(w[1], s[1], 0.1 * s[1]);
+}
+
+}  // namespace
+}  // namespace grounded::hal::wam
