@@ -119,7 +119,7 @@ RgbdFrame ZCam::capture(const SceneView& scene, const Eigen::Isometry3d& pose, s
     clean = rasterizer_.render(scene, depth_camera(pose), depth_only).depth;
   }
   // The colour noise was added row by row as the image was written (colour_row_filter).
-  if (options_.add_noise) depth_noise_.apply(clean, clean, frame);  // in place: edges are found first
+  if (options_.add_noise) depth_noise_.apply(clean, clean, frame, edges_);  // in place: edges are found first
   out.depth = clean;
   return out;
 }

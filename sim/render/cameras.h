@@ -76,6 +76,7 @@ class ZCam {
   Rasterizer rasterizer_;
   ColourNoise colour_noise_;
   DepthNoise depth_noise_;
+  cv::Mat edges_;  // scratch: the depth model's edge mask
 };
 
 // The Primitive::body_id of every pixel (CV_32S, -1 = background) from a camera: ground truth

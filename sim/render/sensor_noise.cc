@@ -78,12 +78,19 @@ void ColourNoise::apply_row(std::uint8_t* p, int n, std::uint64_t frame, int row
 }
 
 cv::Mat depth_edges(const cv::Mat& clean, const DepthNoiseOptions& o) {
+  cv::Mat edges;
+  depth_edges(clean, o, edges);
+  return edges;
+}
+
+void depth_edges(const cv::Mat& clean, const DepthNoiseOptions& o, cv::Mat& edges) {
   check(clean.type() == CV_32F, "depth image", "must be CV_32F");
   check(o.edge_width_px >= 1 && o.edge_width_px <= 16, "depth_noise.edge_width_px", "must be in 1..16");
   check(std::isfinite(o.edge_jump_m) && o.edge_jump_m > 0, "depth_noise.edge_jump_m", "must be > 0");
   const int h = clean.rows, w = clean.cols;
   const float jump = static_cast<float>(o.edge_jump_m);
-  cv::Mat edges(h, w, CV_8U, cv::Scalar(0));
+  edges.create(h, w, CV_8U);  // no new memory when `edges` already has this size
+  edges.setTo(cv::Scalar(0));
   // Mark both pixels of every horizontal and vertical neighbour pair that straddles a
   // discontinuity (or a valid/missing boundary).
   // Branch-free (a mark is 0 or 255, OR-ed in, so the order of the pairs does not matter); the
@@ -160,7 +167,6 @@ cv::Mat depth_edges(const cv::Mat& clean, const DepthNoiseOptions& o) {
       }
     edges = grown;
   }
-  return edges;
 }
 
 DepthNoise::DepthNoise(const DepthNoiseOptions& o, std::uint64_t seed) : options_(o), seed_(seed) {
@@ -176,11 +182,16 @@ DepthNoise::DepthNoise(const DepthNoiseOptions& o, std::uint64_t seed) : options
 }
 
 void DepthNoise::apply(const cv::Mat& clean, cv::Mat& depth, std::uint64_t frame) const {
+  cv::Mat edges;
+  apply(clean, depth, frame, edges);
+}
+
+void DepthNoise::apply(const cv::Mat& clean, cv::Mat& depth, std::uint64_t frame, cv::Mat& edges) const {
   check(depth.type() == CV_32F, "depth image", "must be CV_32F");
   check(clean.size() == depth.size(), "clean depth image", "must have the size of the depth image");
   const int h = depth.rows, w = depth.cols;
   check(static_cast<std::size_t>(w) < kTableSize / 2, "depth image", "too wide for the noise table");
-  const cv::Mat edges = depth_edges(clean, options_);
+  depth_edges(clean, options_, edges);
   const std::uint64_t frame_base = frame * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
   const std::uint64_t dropout_stream = stream_base(seed_, kStreamDropout);
   const auto noisy_pixel = [&](float* d, const std::uint8_t* e, const float* noise, int c, std::uint64_t row_base) {

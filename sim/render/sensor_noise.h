@@ -66,6 +66,8 @@ class DepthNoise {
   // the noise-free depth (edges are found on it before any pixel of `depth` changes, so both may
   // be the same image). Throws std::invalid_argument for wrong types or mismatched sizes.
   void apply(const cv::Mat& clean, cv::Mat& depth, std::uint64_t frame_index) const;
+  // The same with the caller's scratch for the edge mask (reused across frames: no allocation).
+  void apply(const cv::Mat& clean, cv::Mat& depth, std::uint64_t frame_index, cv::Mat& edges_scratch) const;
 
  private:
   // 64 Ki precomputed noise values (metres, clamped), read per row from a random offset as in
@@ -81,5 +83,7 @@ void apply_depth_noise(const cv::Mat& clean, cv::Mat& depth, const DepthNoiseOpt
 
 // The edge mask used by apply_depth_noise (CV_8U, 255 = within edge_width_px of a discontinuity).
 cv::Mat depth_edges(const cv::Mat& clean, const DepthNoiseOptions& options);
+// The same into `edges` (reallocated only when its size or type differs).
+void depth_edges(const cv::Mat& clean, const DepthNoiseOptions& options, cv::Mat& edges);
 
 }  // namespace grounded::sim
