@@ -233,6 +233,12 @@ void WamDriver::start() {
   puck_limit_ = std::clamp<std::int32_t>(require_property(kSafetyModule, prop::TL1, "TL1"), 1, kTorqueMax);
   safety_mode_ = require_property(kSafetyModule, prop::SAFETY_MODE, "MODE");
   if (safety_mode_ == 0) fail("start: the safety module is in E-STOP: release the E-stop and press Shift-Idle");
+  if (safety_mode_ == 2) {
+    // Left active by an earlier host: idle it, so that torque flows only after this host's
+    // pucks are set up and the operator presses Shift-Activate again.
+    bus_.send(encode_set(kHost, kSafetyModule, false, prop::SAFETY_MODE, 1));
+    safety_mode_ = 1;
+  }
   // 4. Arm pucks idle until the safety module activates them; first positions.
   bus_.send(encode_set(kHost, kGroupWam, true, prop::MODE, mode::IDLE));
   last_heartbeat_ = bus_.now_ns();

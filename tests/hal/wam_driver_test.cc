@@ -88,6 +88,22 @@ TEST(WamDriver, StartEnumeratesWakesAndReadsTheWam) {
   EXPECT_GE(next - wakes.back(), 1'000'000'000);
 }
 
+TEST(WamDriver, ANewHostIdlesAWamLeftActive) {
+  Rig rig;
+  WamDriver first(rig.bus);
+  rig.start_active(first);
+  // The first host vanishes; a second starts on the same bus: pucks already awake, WAM active.
+  WamDriver second(rig.bus);
+  second.start();
+  rig.bus.run_until(rig.bus.now_ns() + 1'000'000);
+  EXPECT_EQ(rig.emulator->safety_mode(), safety_mode::IDLE);
+  EXPECT_FALSE(second.active());
+  for (int id = 1; id <= 7; ++id) EXPECT_EQ(rig.emulator->puck_mode(id), mode::IDLE);
+  rig.emulator->shift_activate();
+  for (int i = 0; i < 10; ++i) second.run_cycle();
+  EXPECT_TRUE(second.active());
+}
+
 TEST(WamDriver, MissingWamFailsStartNamingThePuck) {
   VirtualCanBus empty;
   WamDriver driver(empty);
