@@ -37,11 +37,17 @@ void BM_ColourCameraFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_ColourCameraFrame)->Unit(benchmark::kMillisecond);
 
-void BM_DepthOnlyPass(benchmark::State& state) {
-  const SceneView scene = demo_tabletop_scene();
+// The ZCam's depth sensor as its own 320x240 camera at the head pose.
+CameraModel depth_camera_320x240() {
   CameraModel cam;
   cam.width = 320, cam.height = 240, cam.fx = cam.fy = 262.5, cam.cx = 159.5, cam.cy = 119.5;
   cam.world_from_camera = demo_head_camera_pose();
+  return cam;
+}
+
+void BM_DepthOnlyPass(benchmark::State& state) {
+  const SceneView scene = demo_tabletop_scene();
+  const CameraModel cam = depth_camera_320x240();
   Rasterizer r;
   RenderOptions ro;
   ro.colour = false;
@@ -53,13 +59,10 @@ BENCHMARK(BM_DepthOnlyPass)->Unit(benchmark::kMillisecond);
 
 // The ZCam's depth model alone (edges, dropout, additive noise) on a 320x240 depth image.
 void BM_DepthNoise320x240(benchmark::State& state) {
-  CameraModel cam;
-  cam.width = 320, cam.height = 240, cam.fx = cam.fy = 262.5, cam.cx = 159.5, cam.cy = 119.5;
-  cam.world_from_camera = demo_head_camera_pose();
   Rasterizer r;
   RenderOptions ro;
   ro.colour = false;
-  const cv::Mat clean = r.render(demo_tabletop_scene(), cam, ro).depth.clone();
+  const cv::Mat clean = r.render(demo_tabletop_scene(), depth_camera_320x240(), ro).depth.clone();
   const DepthNoise noise(DepthNoiseOptions{}, 7);
   cv::Mat depth;
   std::uint64_t frame = 0;
