@@ -18,7 +18,7 @@ namespace grounded::sim {
 class FramePool {
  public:
   // Keeps at most max_free_bytes of released buffers (the rest are freed at once).
-  explicit FramePool(std::size_t max_free_bytes = std::size_t{24} << 20);
+  explicit FramePool(std::size_t max_free_bytes = std::size_t{8} << 20);  // ~6 colour frames
   ~FramePool();
   FramePool(const FramePool&) = delete;
   FramePool& operator=(const FramePool&) = delete;
