@@ -24,10 +24,17 @@ cv::Mat render_colour(Rasterizer& rasterizer, const SceneView& scene, const Came
   return rasterizer.render(scene, camera, ro).colour;
 }
 
+// The camera's rasteriser: the shared one if given, else its own.
+std::shared_ptr<Rasterizer> own_or(std::shared_ptr<Rasterizer> shared, const TessellationOptions& tessellation) {
+  return shared ? std::move(shared) : std::make_shared<Rasterizer>(tessellation);
+}
+
 }  // namespace
 
-ColourCamera::ColourCamera(const ColourCameraOptions& options)
-    : options_(options), rasterizer_(options.tessellation), noise_(options.noise, options.seed ^ kColourSeedSalt) {
+ColourCamera::ColourCamera(const ColourCameraOptions& options, std::shared_ptr<Rasterizer> shared)
+    : options_(options),
+      rasterizer_(own_or(std::move(shared), options.tessellation)),
+      noise_(options.noise, options.seed ^ kColourSeedSalt) {
   validate_camera(options.camera, "colour_camera.camera");
 }
 
@@ -38,13 +45,13 @@ cv::Mat ColourCamera::capture(const SceneView& scene, std::uint64_t frame) {
 cv::Mat ColourCamera::capture(const SceneView& scene, const Eigen::Isometry3d& pose, std::uint64_t frame) {
   CameraModel cam = options_.camera;
   cam.world_from_camera = pose;
-  return render_colour(rasterizer_, scene, cam, options_.noise, noise_, options_.add_noise,
+  return render_colour(*rasterizer_, scene, cam, options_.noise, noise_, options_.add_noise,
                        options_.seed ^ kColourSeedSalt, frame);
 }
 
-ZCam::ZCam(const ZCamOptions& options)
+ZCam::ZCam(const ZCamOptions& options, std::shared_ptr<Rasterizer> shared)
     : options_(options),
-      rasterizer_(options.tessellation),
+      rasterizer_(own_or(std::move(shared), options.tessellation)),
       colour_noise_(options.colour_noise, options.seed ^ kColourSeedSalt),
       depth_noise_(options.depth_noise, options.seed ^ kDepthSeedSalt) {
   validate_camera(options.colour, "zcam.colour");
@@ -108,15 +115,15 @@ RgbdFrame ZCam::capture(const SceneView& scene, const Eigen::Isometry3d& pose, s
   if (const int k = depth_stride()) {
     // One pass: the depth image is the colour pass's z-buffer at every k-th pixel.
     ro.depth_stride = k;
-    RenderedImages img = rasterizer_.render(scene, colour_cam, ro);
+    RenderedImages img = rasterizer_->render(scene, colour_cam, ro);
     out.colour = img.colour;
     clean = img.depth;
   } else {
     ro.depth = false;
-    out.colour = rasterizer_.render(scene, colour_cam, ro).colour;
+    out.colour = rasterizer_->render(scene, colour_cam, ro).colour;
     RenderOptions depth_only;
     depth_only.colour = false;
-    clean = rasterizer_.render(scene, depth_camera(pose), depth_only).depth;
+    clean = rasterizer_->render(scene, depth_camera(pose), depth_only).depth;
   }
   // The colour noise was added row by row as the image was written (colour_row_filter).
   if (options_.add_noise) depth_noise_.apply(clean, clean, frame, edges_);  // in place: edges are found first

@@ -11,11 +11,15 @@
 // optical axis, 0 = missing.
 //
 // Determinism: a frame depends only on (scene, pose, options, seed, frame_index); frames may be
-// captured in any order. Give every camera its own seed. Thread-safety: a camera owns a
-// Rasterizer's scratch buffers; use one camera object per thread.
+// captured in any order. Give every camera its own seed. Thread-safety: a camera draws with a
+// Rasterizer (scratch buffers); use one camera object per thread. Cameras used from one thread
+// may share one Rasterizer (the constructors' `shared`): the frames are the same, and one set
+// of scratch buffers stays in cache instead of one per camera; the shared rasteriser's
+// tessellation options then apply instead of the camera options' own.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 
 #include "sim/render/rasterizer.h"
@@ -34,7 +38,7 @@ struct ColourCameraOptions {
 
 class ColourCamera {
  public:
-  explicit ColourCamera(const ColourCameraOptions& options = {});
+  explicit ColourCamera(const ColourCameraOptions& options = {}, std::shared_ptr<Rasterizer> shared = nullptr);
   // CV_8UC3 BGR image of `scene` from options.camera.world_from_camera (or the given pose).
   cv::Mat capture(const SceneView& scene, std::uint64_t frame_index);
   cv::Mat capture(const SceneView& scene, const Eigen::Isometry3d& world_from_camera, std::uint64_t frame_index);
@@ -42,7 +46,7 @@ class ColourCamera {
 
  private:
   ColourCameraOptions options_;
-  Rasterizer rasterizer_;
+  std::shared_ptr<Rasterizer> rasterizer_;
   ColourNoise noise_;
 };
 
@@ -63,7 +67,7 @@ struct RgbdFrame {
 
 class ZCam {
  public:
-  explicit ZCam(const ZCamOptions& options = {});
+  explicit ZCam(const ZCamOptions& options = {}, std::shared_ptr<Rasterizer> shared = nullptr);
   RgbdFrame capture(const SceneView& scene, std::uint64_t frame_index);
   RgbdFrame capture(const SceneView& scene, const Eigen::Isometry3d& world_from_camera, std::uint64_t frame_index);
   // The depth sensor's pinhole model at `world_from_camera` (for back-projecting depth pixels).
@@ -73,7 +77,7 @@ class ZCam {
  private:
   int depth_stride() const;  // k when colour size = k * depth size, else 0
   ZCamOptions options_;
-  Rasterizer rasterizer_;
+  std::shared_ptr<Rasterizer> rasterizer_;
   ColourNoise colour_noise_;
   DepthNoise depth_noise_;
   cv::Mat edges_;  // scratch: the depth model's edge mask

@@ -26,7 +26,10 @@ ZCamOptions zcam_options(const SensorRigConfig& c) {
 }  // namespace
 
 SensorRig::SensorRig(World& world, SensorRigConfig config)
-    : world_(world), config_(config), zcam_(zcam_options(config)) {
+    : world_(world),
+      config_(config),
+      rasterizer_(std::make_shared<Rasterizer>()),
+      zcam_(zcam_options(config), rasterizer_) {
   if (!(config_.zcam_fps > 0) || !(config_.head_fps > 0))
     throw std::invalid_argument("SensorRigConfig: zcam_fps and head_fps must be positive");
   // Frame k of a stream belongs at k / fps: a rig started mid-episode begins with the next one.
@@ -36,7 +39,7 @@ SensorRig::SensorRig(World& world, SensorRigConfig config)
     ColourCameraOptions o;
     o.add_noise = config_.add_noise;
     o.seed = derive(config_.seed, 1 + i);
-    head_.emplace_back(o);
+    head_.emplace_back(o, rasterizer_);
   }
   if (config_.microphone) {
     MicrophoneOptions m = config_.microphone_options;
@@ -66,6 +69,11 @@ void SensorRig::step() {
   const bool zcam_due = config_.zcam && t >= static_cast<double>(zcam_next_) / config_.zcam_fps;
   const bool head_due = config_.head_cameras && t >= static_cast<double>(head_next_) / config_.head_fps;
   if (!zcam_due && !head_due) return;
+  if (!cameras_active_) {
+    zcam_next_ += zcam_due ? 1 : 0;
+    head_next_ += head_due ? 1 : 0;
+    return;
+  }
   const SceneView scene = world_.scene_view();
   if (zcam_due) {
     rgbd_.push_back({world_.time(), zcam_next_, zcam_.capture(scene, zcam_pose(), zcam_next_)});

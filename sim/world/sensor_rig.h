@@ -61,6 +61,11 @@ class SensorRig {
   std::vector<std::int16_t> drain_audio();
   std::int64_t audio_samples_rendered() const;
   std::vector<ContactEvent> drain_contact_events();
+  // While inactive the cameras render nothing: frames that fall due are skipped (their indices
+  // are used up, so frame k is still taken at k / fps when rendering resumes). A session turns
+  // the cameras on only while a behaviour is recorded; rendering is most of the rig's cost.
+  void set_cameras_active(bool active) { cameras_active_ = active; }
+  bool cameras_active() const { return cameras_active_; }
   // Camera poses (the robot's head; the same fixed head pose when the world has no robot).
   Eigen::Isometry3d zcam_pose() const;
   Eigen::Isometry3d head_camera_pose(int index) const;
@@ -68,9 +73,11 @@ class SensorRig {
  private:
   World& world_;
   SensorRigConfig config_;
+  std::shared_ptr<Rasterizer> rasterizer_;  // shared by the three cameras (one set of scratch buffers)
   ZCam zcam_;
   std::vector<ColourCamera> head_;
   std::uint64_t zcam_next_ = 0, head_next_ = 0;
+  bool cameras_active_ = true;
   std::vector<TimedRgbd> rgbd_;
   std::vector<TimedImage> images_;
   std::unique_ptr<MicrophoneSynth> microphone_;
