@@ -8,6 +8,7 @@
 // the thesis gives no numbers for them. Throws what the HAL throws (limits, unreachable target).
 #pragma once
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 
 #include "hal/behaviours/behaviour.h"
@@ -20,7 +21,9 @@ struct GraspBlockOptions {
   double approach_height = 0.25;  // m: above the block before descending
   double grasp_height = 0.085;    // m: open fingertips just clear the table
   double lift_height = 0.30;      // m: after closing
-  double yaw = 0.0;               // rad: closing direction of the fingers (palm y)
+  // rad: closing direction of the fingers (palm y). pi/2 closes them along the table's x, so the
+  // open fingers stay clear of a large object beside the block (at 0 they brush a 30 cm bucket).
+  double yaw = M_PI / 2;
   double approach_s = 2.5, descend_s = 1.5, close_s = 1.0, lift_s = 2.0;
   double force_limit_n = 20.0;    // N, Hand::grasp
 };

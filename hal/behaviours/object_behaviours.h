@@ -16,8 +16,14 @@
 namespace grounded::hal {
 
 struct GraspObjectOptions {
-  double rim_inset = 0.005;       // m: grasp point this far inside the rim's outer edge (about half a wall)
-  double grasp_above_rim = 0.035; // m: grasp point above the rim: the open fingertips (~8.5 cm below it) 5 cm down the wall
+  // One grasp for every object, upright or flipped (a behaviour that changed with the pose would
+  // hand the learner the answer): the grasp point 1.5 cm inside the upper edge and 7 cm above it,
+  // so the open fingertips (~8.5 cm below the grasp point) reach 1.5 cm down: over a rim, F1 and
+  // F2 go inside the wall and F3 outside; over a flipped object's base, F1 and F2 press on it and
+  // F3 hooks the outside. In the sim this held 49 of the 50 shipped objects (not the flipped car
+  // trash can); the earlier 5 mm / 3.5 cm rim grasp failed on every flipped object.
+  double rim_inset = 0.015;       // m: grasp point this far inside the upper edge
+  double grasp_above_rim = 0.07;  // m: grasp point above the upper edge
   double approach_above = 0.15;  // m: start of the straight-line descent above the grasp point
   double lift = 0.15;            // m: straight up after closing
   double approach_s = 2.5, descend_s = 2.0, close_s = 1.0, lift_s = 2.0;

@@ -46,6 +46,9 @@ class SimRobot : public Robot {
   std::int64_t now_ns() const override;
 
   sim::World& world() { return world_; }
+  // Cameras render only while active (sim::SensorRig::set_cameras_active); the microphone and
+  // proprioception always run.
+  void set_cameras_active(bool active) { rig_.set_cameras_active(active); }
 
  protected:
   void advance_ns(std::int64_t ns) override;

@@ -1,6 +1,8 @@
 // cluster.Consensus: supra-consensus of several labellings (CSPA, HGPA, MCLA;
 // nodes/cluster/consensus.h), from a LabelSet or from a user's CSV read with
 // io.ReadCsv (items x labellings, a negative cell = missing).
+#include <map>
+
 #include "engine/registry.h"
 #include "nodes/cluster/consensus.h"
 #include "nodes/data/signals_node_util.h"
@@ -13,8 +15,10 @@ class ConsensusNode : public Node {
   static Contract contract() {
     return Contract("cluster.Consensus",
                     "Consensus of several labellings of the same items (Strehl & Ghosh 2002 CSPA/HGPA/MCLA)")
-        .input("labelings", "Any",
-               "a LabelSet, or a Matrix with one labelling per column (items x labellings; negative = missing)")
+        .input_many("labelings", "Any",
+                    "one or more streams (a list or a pattern such as \"categories_*\"): each a Labels (one "
+                    "labelling, named by its stream), a LabelSet, or a Matrix with one labelling per column (items x "
+                    "labellings; negative = missing). Items are matched by name; an item a labelling lacks is missing")
         .output("labels", "Labels", "consensus cluster of each item (-1 if no labelling labels it)")
         .output("anmi", "Matrix",
                 "average NMI of every candidate: rows are methods, columns k = k_min.. (up to k_max or the item count)")
@@ -25,29 +29,20 @@ class ConsensusNode : public Node {
         .param_int("seed", -1, "partitioner seed; -1 derives it from the graph seed and node id", -1, 9.0e18);
   }
 
+  // Labellings may arrive on different streams at different times: gather them, decide at the end.
   Status process(Context& ctx) override {
-    const Packet& p = ctx.packet("labelings");
+    for (size_t i = 0; i < ctx.input_count("labelings"); ++i) {
+      if (!ctx.has("labelings", i)) continue;
+      Status s = add(ctx, ctx.packet("labelings", i), ctx.input_stream("labelings", i));
+      if (!s) return s;
+    }
+    return {};
+  }
+
+  Status close(Context& ctx) override {
+    if (labelings_.empty()) return {};
     return data::guarded(ctx, "", [&]() -> Status {
-      std::vector<std::vector<int>> labelings;
-      std::vector<std::string> items, names;
-      if (p.holds<data::LabelSet>()) {
-        const auto& s = p.get<data::LabelSet>();
-        labelings = s.labelings;
-        items = s.items;
-        names = s.names;
-      } else if (p.holds<data::Table>()) {
-        const auto& t = p.get<data::Table>();
-        labelings = labelings_from_matrix(t.values);
-        items = t.rows;
-        names = t.columns;
-      } else {
-        return node_error(ctx, "labelings: expects a LabelSet or a Matrix, got " + p.type().name);
-      }
-      for (size_t q = 0; q < labelings.size(); ++q)
-        if (!items.empty() && labelings[q].size() != items.size())
-          return node_error(ctx, "labelings: labelling '" + (q < names.size() ? names[q] : std::to_string(q)) +
-                                     "' has " + std::to_string(labelings[q].size()) + " labels for " +
-                                     std::to_string(items.size()) + " items");
+      for (auto& l : labelings_) l.resize(items_.size(), -1);  // items first seen in a later labelling
       ConsensusOptions options;
       options.k_min = ctx.param<int>("k_min");
       options.k_max = ctx.param<int>("k_max");
@@ -55,21 +50,63 @@ class ConsensusNode : public Node {
       for (const auto& m : ctx.param<std::vector<std::string>>("methods"))
         options.methods.push_back(parse_consensus_method(m));
       options.seed = data::seed_param(ctx);
-      const ConsensusResult r = consensus(labelings, options);
+      const ConsensusResult r = consensus(labelings_, options);
 
-      ctx.emit("labels", data::Labels{items, r.labels});
+      ctx.emit("labels", data::Labels{any_named_ ? items_ : std::vector<std::string>{}, r.labels});
       ctx.emit("anmi", anmi_table(r, options));
       nlohmann::json candidates = nlohmann::json::array();
       for (const auto& c : r.candidates)
         candidates.push_back({{"method", to_string(c.method)}, {"k", c.k}, {"anmi", c.anmi}});
       ctx.result() = {{"method", to_string(r.method)}, {"k", r.k},         {"clusters", r.clusters},
-                      {"anmi", r.anmi},                {"labelings", labelings.size()},
+                      {"anmi", r.anmi},                {"labelings", labelings_.size()},
+                      {"labeling_names", names_},
                       {"items", r.labels.size()},      {"candidates", candidates}};
       return {};
     });
   }
 
  private:
+  // Appends the labellings of one packet, aligning its items with those seen so far by name
+  // (unnamed items are positional).
+  Status add(Context& ctx, const Packet& p, const std::string& stream) {
+    std::vector<std::vector<int>> labelings;
+    std::vector<std::string> items, names;
+    if (p.holds<data::LabelSet>()) {
+      const auto& s = p.get<data::LabelSet>();
+      labelings = s.labelings, items = s.items, names = s.names;
+    } else if (p.holds<data::Table>()) {
+      const auto& t = p.get<data::Table>();
+      labelings = labelings_from_matrix(t.values), items = t.rows, names = t.columns;
+    } else if (p.holds<data::Labels>()) {
+      const auto& l = p.get<data::Labels>();
+      labelings = {l.labels}, items = l.items, names = {stream};
+    } else {
+      return node_error(ctx, "labelings: expects Labels, a LabelSet or a Matrix, got " + p.type().name);
+    }
+    any_named_ = any_named_ || !items.empty();
+    for (size_t q = 0; q < labelings.size(); ++q) {
+      const std::string name = q < names.size() ? names[q] : stream + "#" + std::to_string(q);
+      if (!items.empty() && labelings[q].size() != items.size())
+        return node_error(ctx, "labelings: labelling '" + name + "' has " + std::to_string(labelings[q].size()) +
+                                   " labels for " + std::to_string(items.size()) + " items");
+      std::vector<int> aligned(items_.size(), -1);
+      for (size_t i = 0; i < labelings[q].size(); ++i) {
+        const std::string item = items.empty() ? std::to_string(i) : items[i];
+        auto [it, fresh] = index_.emplace(item, items_.size());
+        if (fresh) items_.push_back(item), aligned.push_back(-1);
+        aligned[it->second] = labelings[q][i];
+      }
+      labelings_.push_back(std::move(aligned));
+      names_.push_back(name);
+    }
+    return {};
+  }
+
+  std::vector<std::string> items_, names_;
+  std::map<std::string, size_t> index_;
+  std::vector<std::vector<int>> labelings_;
+  bool any_named_ = false;
+
   // methods x k, for the k actually tried (consensus() caps k at the number of
   // labelled items).
   static data::Table anmi_table(const ConsensusResult& r, const ConsensusOptions& o) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/packet.h"
+#include "nodes/data/signals.h"
 #include "nodes/data/table.h"
 
 namespace grounded::data {
@@ -80,7 +81,8 @@ inline MatchedTruth match_truth(const Labels& labels, const TruthLabels& truth) 
       throw std::invalid_argument("truth: item '" + truth.items[i] + "' appears twice");
   m.items = labels.items;
   for (const auto& item : labels.items) {
-    const auto it = index.find(item);
+    auto it = index.find(item);
+    if (it == index.end()) it = index.find(object_of(item));  // an interaction of a labelled object
     if (it == index.end()) throw std::invalid_argument("truth has no class for labelled item '" + item + "'");
     m.truth.push_back(code(truth.classes[it->second]));
   }

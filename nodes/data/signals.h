@@ -73,4 +73,14 @@ inline std::string item_name(const Metadata& meta, size_t index) {
   return meta.trial >= 0 ? meta.object + "/" + std::to_string(meta.trial) : meta.object;
 }
 
+// The object of an item name: "<object>" of "<object>/<trial>" (the last part all digits),
+// otherwise the name itself ("red_bucket/flipped/3" -> "red_bucket/flipped").
+inline std::string object_of(const std::string& item) {
+  const auto cut = item.rfind('/');
+  if (cut == std::string::npos || cut + 1 == item.size()) return item;
+  for (size_t i = cut + 1; i < item.size(); ++i)
+    if (item[i] < '0' || item[i] > '9') return item;
+  return item.substr(0, cut);
+}
+
 }  // namespace grounded::data

@@ -177,7 +177,8 @@ class LabelBuffer {
     if (named && !items_.empty()) {
       std::vector<int> out;
       for (const auto& n : names) {
-        const auto it = std::find(items_.begin(), items_.end(), n);
+        auto it = std::find(items_.begin(), items_.end(), n);
+        if (it == items_.end()) it = std::find(items_.begin(), items_.end(), object_of(n));  // a view of a labelled object
         if (it == items_.end()) throw std::invalid_argument("labels: no label for training row '" + n + "'");
         out.push_back(labels_[size_t(it - items_.begin())]);
       }

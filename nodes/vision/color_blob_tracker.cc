@@ -113,4 +113,14 @@ std::vector<FeatureTrack> ColorBlobTracker::finish() {
   return out;
 }
 
+void ColorBlobTracker::set_range(const std::string& name, const HsvRange& range) {
+  for (auto& f : options_.features)
+    if (f.name == name) {
+      check_hsv_range(range, "colour of '" + name + "'");
+      f.range = range;
+      return;
+    }
+  throw std::invalid_argument("no tracked feature '" + name + "'");
+}
+
 }  // namespace grounded::vision

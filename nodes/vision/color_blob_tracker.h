@@ -79,6 +79,11 @@ class ColorBlobTracker {
   // the interaction (last positions included). Zero frames give 0-row tracks.
   std::vector<FeatureTrack> finish();
 
+  // Replaces the colour range of feature `name` for the frames that follow (a session gives the
+  // colours of each interaction's object). Throws std::invalid_argument for an unknown name or a
+  // bad range.
+  void set_range(const std::string& name, const HsvRange& range);
+
   size_t frames() const { return history_.size(); }
   const BlobTrackerOptions& options() const { return options_; }
 

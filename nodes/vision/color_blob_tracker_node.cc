@@ -1,6 +1,8 @@
 // vision.ColorBlobTracker: per-frame colour-blob positions of the tracked
 // features (nodes/vision/color_blob_tracker.h), gathered into one Track per
 // interaction.
+#include <algorithm>
+
 #include "engine/registry.h"
 #include "nodes/data/image.h"
 #include "nodes/data/signals.h"
@@ -56,6 +58,9 @@ class ColorBlobTrackerNode : public Node {
                     "known position while occluded; one Track per interaction")
         .input("image", "Image", "colour frames")
         .optional_input("depth", "DepthImage", "depth frames at the same timestamps (any size; coordinates scaled)")
+        .optional_input("colours", "Matrix",
+                        "colour ranges for the frames that follow (hal.Session output 'colours'): rows named by "
+                        "feature, columns h_min, h_max, s_min, s_max, v_min, v_max; features not named keep theirs")
         .output("track", "Track", "per interaction (metadata object/trial/behaviour change, or end): frames x "
                                   "[x, y(, z)] per feature, pixels and metres")
         .output("confidence", "Matrix", "per interaction: frames x features, min(1, area / expected), 0 = occluded")
@@ -78,6 +83,10 @@ class ColorBlobTrackerNode : public Node {
   }
 
   Status process(Context& ctx) override {
+    if (ctx.has("colours")) {
+      Status s = apply_colours(ctx, ctx.input<data::Table>("colours"));
+      if (!s) return s;
+    }
     if (!ctx.has("image")) return {};  // a depth frame alone: nothing to track
     if (split_.ends_current(ctx)) flush(ctx);
     cv::Mat depth;
@@ -101,6 +110,26 @@ class ColorBlobTrackerNode : public Node {
   }
 
  private:
+  Status apply_colours(Context& ctx, const data::Table& t) {
+    static const char* kColumns[] = {"h_min", "h_max", "s_min", "s_max", "v_min", "v_max"};
+    if (t.values.cols() != 6 || t.rows.size() != size_t(t.values.rows()))
+      return node_error(ctx, "input 'colours': expected rows named by feature and 6 columns h_min..v_max");
+    for (int c = 0; c < 6; ++c)
+      if (t.columns.size() == 6 && t.columns[c] != kColumns[c])
+        return node_error(ctx, std::string("input 'colours': column ") + std::to_string(c) + " is '" + t.columns[c] +
+                                   "', expected '" + kColumns[c] + "'");
+    return data::guarded(ctx, "input 'colours'", [&]() -> Status {
+      for (Eigen::Index r = 0; r < t.values.rows(); ++r) {
+        const bool tracked = std::any_of(tracker_->options().features.begin(), tracker_->options().features.end(),
+                                         [&](const TrackedFeature& f) { return f.name == t.rows[r]; });
+        if (!tracked) continue;  // a colour for a feature this tracker does not follow
+        const auto v = [&](int c) { return int(t.values(r, c)); };
+        tracker_->set_range(t.rows[r], HsvRange{v(0), v(1), v(2), v(3), v(4), v(5)});
+      }
+      return {};
+    });
+  }
+
   data::Table frame_row(const std::vector<FeatureObservation>& obs, bool with_z) const {
     data::Table t;
     const auto& features = tracker_->options().features;

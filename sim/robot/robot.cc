@@ -47,7 +47,8 @@ Eigen::Isometry3d along_y(double x, double y, double z) {
   return Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(-pi / 2, Eigen::Vector3d::UnitX());
 }
 
-const Eigen::Vector3f kLinkColour{0.85f, 0.85f, 0.87f}, kHandColour{0.25f, 0.25f, 0.27f};
+// The hand wears a magenta marker colour (chapter 6 tracks the hand by colour; no object has it).
+const Eigen::Vector3f kLinkColour{0.85f, 0.85f, 0.87f}, kHandColour{0.85f, 0.15f, 0.60f};
 const Eigen::Vector3f kRubberColour{0.10f, 0.10f, 0.10f};
 
 // Visual and collision parts of link i (1-based) in frame i.

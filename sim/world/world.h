@@ -40,7 +40,9 @@ struct TableConfig {
   Eigen::Vector2d size{1.1, 1.4};     // x (depth away from the robot), y (width)
   double thickness = 0.04;
   std::string material = "wood";
-  Eigen::Vector3f rgb{0.55f, 0.42f, 0.30f};
+  // A teal laminate: no object or block of the shipped sets has its hue, and its saturation sets it
+  // apart from the grey, white and black objects, so colour segmentation sees objects, not table.
+  Eigen::Vector3f rgb{0.30f, 0.50f, 0.50f};
 };
 
 struct WorldConfig {

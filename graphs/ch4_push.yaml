@@ -1,0 +1,90 @@
+graph: ch4_push
+description: >
+  Chapter 4 (thesis §4): the robot drops a block near each of 10 objects (5 containers, the
+  same 5 flipped over) and pushes the object 10 cm; the block and the object are tracked by
+  colour in the RGB-D frames of the push; co-movement features -> X-means outcome classes ->
+  per-object outcome counts, z-scored -> X-means categories; a sparse-coding visual model of
+  one depth view per object categorises the 20 novel objects by sight alone.
+params:
+  objects: []       # a subset of the object set for a quick run; [] = all of them
+  trials: 100        # pushes per object (thesis: 100)
+  delta: 10          # px: moving when displaced more than this over two frames
+  width: 5           # box filter width (frames)
+hal: {binding: sim}
+nodes:
+  - id: session
+    type: hal.Session
+    params: {protocol: ch4, trials: "${trials}", objects: "${objects}"}
+    outputs: {rgb: rgb, depth: depth, colours: colours, background: background, truth: truth}
+
+  # --- what happened: outcome classes of the pushes -----------------------------------------
+  - id: track
+    type: vision.ColorBlobTracker
+    params: {features: [{name: block}, {name: object}]}
+    inputs:
+      image: {stream: rgb, where: {behaviour: push}}
+      depth: {stream: depth, where: {behaviour: push}}
+      colours: {stream: colours, where: {behaviour: push}}
+    outputs: {track: track}
+  - id: co_movement
+    type: movement.CoMovement
+    params: {delta: "${delta}", width: "${width}"}
+    inputs: {track: track}
+    outputs: {features: features}
+  - id: outcomes
+    type: cluster.XMeans
+    params: {k_min: 1, k_max: 6}
+    inputs: {points: features}
+    outputs: {labels: outcome_classes}
+  - id: history
+    type: cluster.Occurrence
+    params: {norm: counts}
+    inputs: {outcomes: outcome_classes}
+    outputs: {occurrence: history}
+  - id: zscore
+    type: cluster.ZScore
+    inputs: {in: history}
+    outputs: {out: history_z}
+  - id: categorise
+    type: cluster.XMeans
+    params: {k_min: 1, k_max: 3}
+    inputs: {points: history_z}
+    outputs: {labels: categories}
+  - id: evaluate
+    type: eval.InformationGain
+    inputs: {labels: categories, truth: truth}
+    outputs: {scores: scores, misclassified: misclassified}
+
+  # --- what it looks like: one depth view per object, sparse coding, 1-NN -------------------
+  - id: crop
+    type: vision.ObjectCrop
+    params: {emit: first}
+    inputs:
+      image: {stream: rgb, where: {behaviour: look}}
+      depth: {stream: depth, where: {behaviour: look}}
+      background: background
+    outputs: {crop: views}
+  - id: novel_session
+    type: hal.Session
+    params: {protocol: ch4_novel}
+    outputs: {rgb: novel_rgb, depth: novel_depth, background: novel_background, truth: novel_truth}
+  - id: novel_crop
+    type: vision.ObjectCrop
+    params: {emit: first}
+    inputs: {image: novel_rgb, depth: novel_depth, background: novel_background}
+    outputs: {crop: novel_views}
+  - id: visual_model
+    type: learn.SparseCoding
+    params: {bases: 2}
+    inputs: {train: views, train_labels: categories, queries: novel_views}
+    outputs: {labels: novel_predicted}
+  - id: novel
+    type: eval.NovelAccuracy
+    inputs: {predicted: novel_predicted, truth: novel_truth, categories: categories, train_truth: truth}
+    outputs: {scores: novel, misclassified: novel.misclassified}
+
+  - id: summary
+    type: eval.Summary
+    inputs: {in: [outcome_classes, categories, misclassified, novel, novel.misclassified, scores]}
+  - {id: write_features, type: io.WriteCsv, params: {path: co_movement.csv}, inputs: {in: features}}
+  - {id: write_history, type: io.WriteCsv, params: {path: outcome_counts.csv}, inputs: {in: history}}

@@ -1,0 +1,76 @@
+graph: ch5_multimodal
+description: >
+  Chapter 5 (thesis §5): six behaviours (drop block, grasp, move right, shake, flip, drop
+  object) on 20 objects (10 containers and the same 10 flipped), heard and seen: 12
+  behaviour-modality categorisations (SOM -> Needleman-Wunsch -> normalised cut -> occurrence
+  -> X-means), each scored by information gain against a shuffle baseline; their consensus
+  (CSPA/HGPA/MCLA, p = 2..10) is the unified categorisation; a PCA + 3-NN model of one depth
+  view per object categorises the 30 novel objects by sight.
+params:
+  objects: []       # a subset of the object set for a quick run; [] = all of them
+  trials: 100      # interactions per object and behaviour (thesis: 100)
+  behaviours: [drop_block, grasp_object, move_right, shake, flip, drop_object]
+  som_rows: 6
+  som_cols: 6
+  categories_max: 4   # X-means upper bound on categories per combination
+hal: {binding: sim}
+nodes:
+  - id: session
+    type: hal.Session
+    params: {protocol: ch5, trials: "${trials}", objects: "${objects}"}
+    outputs: {rgb: rgb, depth: depth, audio: audio, colours: colours, background: background, truth: truth}
+
+  - foreach: {behaviour: "${behaviours}"}
+    include: parts/ch5_audio_features.yaml
+  - foreach: {behaviour: "${behaviours}"}
+    include: parts/ch5_vision_features.yaml
+  - foreach: {behaviour: "${behaviours}", modality: [audio, vision]}
+    include: parts/ch5_categorise.yaml
+
+  # --- unification: consensus of the 12 categorisations ------------------------------------
+  - id: consensus
+    type: cluster.Consensus
+    params: {k_min: 2, k_max: 10}
+    inputs: {labelings: ["combinations.*.clusters"]}
+    outputs: {labels: unified.k}
+  - id: evaluate_unified
+    type: eval.InformationGain
+    inputs: {labels: unified.k, truth: truth}
+    outputs: {scores: unified.scores, misclassified: unified.misclassified}
+
+  # --- the visual model: PCA of one depth crop per object, 3-NN, 30 novel objects ----------
+  - id: crop
+    type: vision.ObjectCrop
+    params: {emit: first}
+    inputs:
+      image: {stream: rgb, where: {behaviour: look}}
+      depth: {stream: depth, where: {behaviour: look}}
+      background: background
+    outputs: {crop: views}
+  - id: novel_session
+    type: hal.Session
+    params: {protocol: ch5_novel}
+    outputs: {rgb: novel_rgb, depth: novel_depth, background: novel_background, truth: novel_truth}
+  - id: novel_crop
+    type: vision.ObjectCrop
+    params: {emit: first}
+    inputs: {image: novel_rgb, depth: novel_depth, background: novel_background}
+    outputs: {crop: novel_views}
+  - id: pca
+    type: learn.Pca
+    params: {components: 5}
+    inputs: {samples: views, queries: novel_views}
+    outputs: {projected: views_pca, projected_queries: novel_views_pca}
+  - id: visual_model
+    type: learn.Knn
+    params: {k: 3}
+    inputs: {train: views_pca, train_labels: unified.k, queries: novel_views_pca}
+    outputs: {labels: novel_predicted}
+  - id: novel
+    type: eval.NovelAccuracy
+    inputs: {predicted: novel_predicted, truth: novel_truth, categories: unified.k, train_truth: truth}
+    outputs: {scores: novel, misclassified: novel.misclassified}
+
+  - id: summary
+    type: eval.Summary
+    inputs: {in: ["combinations.*", "unified.*", novel, novel.misclassified]}

@@ -1,0 +1,65 @@
+graph: ch6_dependency
+description: >
+  Chapter 6 (thesis §6): each of 20 objects with each of 5 blocks; the hand, the block and the
+  object are tracked by colour in the head camera's 15 fps film of the whole trial, with dense
+  optical flow suppressing vacillation and capping each step; movement > 5 px, box filter 5;
+  windowed G-tests (45 frames) give a dependency graph per window, the trial a string of
+  3-bit codes; edit distances -> normalised cut outcome classes -> occurrence per object ->
+  X-means categories.
+params:
+  objects: []       # a subset of the object set for a quick run; [] = all of them
+  trials: 1          # trials per object and block (thesis: 1, i.e. 5 per object)
+  window: 45
+  alpha: 0.05
+hal: {binding: sim}
+nodes:
+  - id: session
+    type: hal.Session
+    params: {protocol: ch6, trials: "${trials}", objects: "${objects}"}
+    outputs: {camera: camera, colours: colours, truth: truth}
+  - id: track
+    type: vision.ColorBlobTracker
+    params: {features: [{name: hand}, {name: block}, {name: object}]}
+    inputs: {image: camera, colours: colours}
+    outputs: {frames: tracked_frames}
+  - id: flow_cap
+    type: vision.FlowCap
+    inputs: {image: camera, frames: tracked_frames}
+    outputs: {track: track}
+  - id: movement
+    type: movement.Detect
+    params: {delta: 5, width: 5}
+    inputs: {track: track}
+    outputs: {movement: movement}
+  - id: graphs
+    type: movement.DependencyGraphs
+    params: {window: "${window}", alpha: "${alpha}"}
+    inputs: {movement: movement}
+    outputs: {counts: edge_counts, sequences: strings}
+  - id: distances
+    type: seq.Align
+    params: {method: levenshtein}
+    inputs: {sequences: strings}
+    outputs: {similarity: similarity}
+  - id: outcomes
+    type: cluster.NormalizedCut
+    params: {alpha: 0.995, beta: 0.4}
+    inputs: {similarity: similarity}
+    outputs: {labels: outcome_classes}
+  - id: occurrence
+    type: cluster.Occurrence
+    inputs: {outcomes: outcome_classes}
+    outputs: {occurrence: occurrence}
+  - id: categorise
+    type: cluster.XMeans
+    params: {k_min: 1, k_max: 4}
+    inputs: {points: occurrence}
+    outputs: {labels: categories}
+  - id: evaluate
+    type: eval.InformationGain
+    inputs: {labels: categories, truth: truth}
+    outputs: {scores: scores, misclassified: misclassified}
+  - id: summary
+    type: eval.Summary
+    inputs: {in: [categories, misclassified, scores, outcome_classes]}
+  - {id: write_occurrence, type: io.WriteCsv, params: {path: occurrence.csv}, inputs: {in: occurrence}}

@@ -1,0 +1,16 @@
+# Chapter 6 (thesis §6.3): each of the 20 objects with each of the 5 blocks (100 trials): grasp
+# the block, wave it 4 times, drop it above the object (uniform 10 x 10 cm), grasp the object,
+# wave it 4 times, drop it. The whole trial is filmed by a head colour camera at 15 fps; the
+# hand, the block and the object are tracked by colour. Format: docs/hal.md.
+protocol: ch6
+objects: ch6
+blocks: [tennis_ball, rubber_ball, mega_block, foam_cube, purple_block]
+trials: 1
+order: object_by_object
+drop_points: ch6
+grasp_assist: true
+look_first: false
+colours:
+  hand: {h: [150, 170], s: [110, 255], v: [60, 255]}   # the hand's magenta marker
+record_trial: [camera]        # one interaction per trial: the whole ~40 s film
+sequence: [grasp_block, wave, position_above, drop_block, grasp_object, wave, drop_object]

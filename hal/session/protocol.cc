@@ -1,0 +1,210 @@
+#include "hal/session/protocol.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "sim/world/materials.h"
+
+namespace grounded::hal {
+namespace {
+
+const std::set<std::string> kBehaviours = {"grasp_block", "position_above", "drop_block", "push",
+                                           "grasp_object", "move_right",     "shake",      "flip",
+                                           "drop_object", "wave",           "look"};
+const std::set<std::string> kTopKeys = {"protocol", "description", "objects", "select", "blocks", "trials", "order",
+                                        "drop_points", "grasp_assist", "grasp_retries", "replace_block",
+                                        "look_first", "sequence", "record_trial", "colours"};
+
+// "FILE:LINE: field: reason" for a node of the file.
+[[noreturn]] void fail(const std::string& file, const YAML::Node& at, const std::string& field,
+                       const std::string& reason) {
+  const int line = at.IsDefined() && at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
+  throw std::invalid_argument(file + ":" + std::to_string(line) + ": " + field + ": " + reason);
+}
+
+template <typename T>
+T scalar(const std::string& file, const YAML::Node& n, const std::string& field, const char* what) {
+  if (!n.IsScalar()) fail(file, n, field, std::string("expected ") + what);
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(file, n, field, std::string("expected ") + what + ", got '" + n.Scalar() + "'");
+  }
+}
+
+std::vector<std::string> string_list(const std::string& file, const YAML::Node& n, const std::string& field) {
+  if (!n.IsSequence()) fail(file, n, field, "expected a list of names");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out.push_back(scalar<std::string>(file, n[i], field + "[" + std::to_string(i) + "]", "a name"));
+  return out;
+}
+
+SensorKind sensor_kind(const std::string& file, const YAML::Node& n, const std::string& field) {
+  const auto s = scalar<std::string>(file, n, field, "a sensor name");
+  for (SensorKind k : {SensorKind::Rgbd, SensorKind::Camera, SensorKind::Audio, SensorKind::Proprio})
+    if (s == sensor_kind_name(k)) return k;
+  fail(file, n, field, "unknown sensor '" + s + "' (rgbd, camera, audio, proprio)");
+}
+
+ProtocolStep step(const std::string& file, const YAML::Node& n, const std::string& field) {
+  ProtocolStep st;
+  YAML::Node name = n;
+  if (n.IsMap()) {
+    for (const auto& kv : n)
+      if (kv.first.Scalar() != "behaviour" && kv.first.Scalar() != "record")
+        fail(file, kv.first, field, "unknown key '" + kv.first.Scalar() + "' (behaviour, record)");
+    if (!n["behaviour"]) fail(file, n, field, "missing 'behaviour'");
+    name.reset(n["behaviour"]);  // a Node assignment would overwrite the node it refers to
+    if (const auto r = n["record"]) {
+      if (!r.IsSequence()) fail(file, r, field + ".record", "expected a list of sensors");
+      for (std::size_t i = 0; i < r.size(); ++i)
+        st.record.push_back(sensor_kind(file, r[i], field + ".record[" + std::to_string(i) + "]"));
+    }
+  }
+  st.behaviour = scalar<std::string>(file, name, field, "a behaviour name");
+  if (!kBehaviours.count(st.behaviour)) {
+    std::string all;
+    for (const auto& b : kBehaviours) all += (all.empty() ? "" : ", ") + b;
+    fail(file, name, field, "unknown behaviour '" + st.behaviour + "' (" + all + ")");
+  }
+  return st;
+}
+
+std::pair<int, int> bounds(const std::string& file, const YAML::Node& n, const std::string& field, int hi) {
+  if (!n.IsSequence() || n.size() != 2) fail(file, n, field, "expected [min, max]");
+  const int a = scalar<int>(file, n[0], field, "an integer"), b = scalar<int>(file, n[1], field, "an integer");
+  if (a < 0 || b < 0 || a > hi || b > hi) fail(file, n, field, "bounds must lie in 0.." + std::to_string(hi));
+  return {a, b};
+}
+
+ColourRange colour(const std::string& file, const YAML::Node& n, const std::string& field) {
+  if (!n.IsMap()) fail(file, n, field, "expected {h: [min, max], s: [min, max], v: [min, max]}");
+  ColourRange c;
+  for (const auto& kv : n) {
+    const std::string k = kv.first.Scalar();
+    if (k == "h") std::tie(c.h_min, c.h_max) = bounds(file, kv.second, field + ".h", 179);
+    else if (k == "s") std::tie(c.s_min, c.s_max) = bounds(file, kv.second, field + ".s", 255);
+    else if (k == "v") std::tie(c.v_min, c.v_max) = bounds(file, kv.second, field + ".v", 255);
+    else fail(file, kv.first, field, "unknown key '" + k + "' (h, s, v)");
+  }
+  if (c.s_min > c.s_max || c.v_min > c.v_max) fail(file, n, field, "min above max in s or v");
+  return c;
+}
+
+}  // namespace
+
+const char* sensor_kind_name(SensorKind kind) {
+  switch (kind) {
+    case SensorKind::Rgbd: return "rgbd";
+    case SensorKind::Camera: return "camera";
+    case SensorKind::Audio: return "audio";
+    case SensorKind::Proprio: return "proprio";
+  }
+  return "?";
+}
+
+bool ProtocolStep::records(SensorKind k) const { return std::find(record.begin(), record.end(), k) != record.end(); }
+
+Protocol load_protocol(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(path + ": cannot read the protocol file");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap()) fail(path, root, "protocol", "expected a mapping");
+  for (const auto& kv : root)
+    if (!kTopKeys.count(kv.first.Scalar())) fail(path, kv.first, kv.first.Scalar(), "unknown key");
+  Protocol p;
+  p.file = path;
+  if (!root["protocol"]) fail(path, root, "protocol", "missing (the protocol's name)");
+  p.name = scalar<std::string>(path, root["protocol"], "protocol", "a name");
+  if (!root["objects"]) fail(path, root, "objects", "missing (an object set name or file)");
+  p.object_set = scalar<std::string>(path, root["objects"], "objects", "an object set");
+  if (const auto n = root["select"]) p.objects = string_list(path, n, "select");
+  if (const auto n = root["blocks"]) p.blocks = string_list(path, n, "blocks");
+  if (p.blocks.empty()) fail(path, root["blocks"], "blocks", "needs at least one block");
+  if (const auto n = root["trials"]) {
+    p.trials = scalar<int>(path, n, "trials", "an integer");
+    if (p.trials < 0) fail(path, n, "trials", "must be >= 0");
+  }
+  if (const auto n = root["order"]) {
+    const auto s = scalar<std::string>(path, n, "order", "round_robin or object_by_object");
+    if (s == "round_robin") p.order = TrialOrder::RoundRobin;
+    else if (s == "object_by_object") p.order = TrialOrder::ObjectByObject;
+    else fail(path, n, "order", "expected round_robin or object_by_object, got '" + s + "'");
+  }
+  if (const auto n = root["drop_points"]) {
+    const YAML::Node kind = n.IsMap() ? n["kind"] : n;
+    const auto s = scalar<std::string>(path, kind, "drop_points", "ch4, ch5 or ch6");
+    if (s == "ch4") p.drop_points.kind = DropPointSpec::Kind::Ch4;
+    else if (s == "ch5") p.drop_points.kind = DropPointSpec::Kind::Ch5;
+    else if (s == "ch6") p.drop_points.kind = DropPointSpec::Kind::Ch6;
+    else fail(path, kind, "drop_points", "expected ch4, ch5 or ch6, got '" + s + "'");
+    if (n.IsMap() && n["sd_per_width"]) {
+      p.drop_points.sd_per_width = scalar<double>(path, n["sd_per_width"], "drop_points.sd_per_width", "a number");
+      if (!(p.drop_points.sd_per_width >= 0) || !std::isfinite(p.drop_points.sd_per_width))
+        fail(path, n["sd_per_width"], "drop_points.sd_per_width", "must be a finite number >= 0");
+    }
+  }
+  if (const auto n = root["grasp_assist"]) p.grasp_assist = scalar<bool>(path, n, "grasp_assist", "true or false");
+  if (const auto n = root["grasp_retries"]) {
+    p.grasp_retries = scalar<int>(path, n, "grasp_retries", "an integer");
+    if (p.grasp_retries < 0) fail(path, n, "grasp_retries", "must be >= 0");
+  }
+  if (const auto n = root["replace_block"]) p.replace_block = scalar<bool>(path, n, "replace_block", "true or false");
+  if (const auto n = root["look_first"]) p.look_first = scalar<bool>(path, n, "look_first", "true or false");
+  const auto seq = root["sequence"];
+  if (!seq || !seq.IsSequence() || seq.size() == 0) fail(path, seq ? seq : root, "sequence", "expected a non-empty list of behaviours");
+  for (std::size_t i = 0; i < seq.size(); ++i) p.sequence.push_back(step(path, seq[i], "sequence[" + std::to_string(i) + "]"));
+  if (const auto r = root["record_trial"]) {
+    if (!r.IsSequence()) fail(path, r, "record_trial", "expected a list of sensors");
+    for (std::size_t i = 0; i < r.size(); ++i)
+      p.record_trial.push_back(sensor_kind(path, r[i], "record_trial[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < p.sequence.size(); ++i)
+      if (!p.sequence[i].record.empty())
+        fail(path, seq[i], "sequence[" + std::to_string(i) + "].record",
+             "a protocol with record_trial records the whole trial; remove the step's record");
+  }
+  if (const auto n = root["colours"]) {
+    if (!n.IsMap()) fail(path, n, "colours", "expected a mapping of feature: {h, s, v}");
+    for (const auto& kv : n) p.colours[kv.first.Scalar()] = colour(path, kv.second, "colours." + kv.first.Scalar());
+  }
+  return p;
+}
+
+Protocol load_shipped_protocol(const std::string& name) { return load_protocol(sim::sim_data_path("protocols/" + name + ".yaml")); }
+
+ColourRange colour_range_for(float r, float g, float b) {
+  const float mx = std::max({r, g, b}), mn = std::min({r, g, b});
+  const float v = mx, s = mx > 0 ? (mx - mn) / mx : 0.0f;
+  ColourRange c;
+  auto byte = [](double x) { return std::clamp(static_cast<int>(std::lround(x * 255.0)), 0, 255); };
+  if (s < 0.3f) {
+    // A grey: hue is meaningless; keep the low saturation and a band around its brightness
+    // (Lambert shading darkens faces turned from the light, so the band reaches well below).
+    c.s_max = byte(0.25);
+    c.v_min = byte(std::max(0.0, v * 0.45 - 0.02));
+    c.v_max = byte(std::min(1.0, v * 1.25 + 0.05));
+    return c;
+  }
+  double h = 0;  // degrees
+  if (mx == r) h = 60.0 * std::fmod((g - b) / (mx - mn) + 6.0, 6.0);
+  else if (mx == g) h = 60.0 * ((b - r) / (mx - mn) + 2.0);
+  else h = 60.0 * ((r - g) / (mx - mn) + 4.0);
+  const int centre = static_cast<int>(std::lround(h / 2.0)) % 180;  // OpenCV hue 0..179
+  c.h_min = (centre - 8 + 180) % 180;
+  c.h_max = (centre + 8) % 180;
+  c.s_min = byte(s * 0.55);
+  c.v_min = byte(v * 0.30);
+  return c;
+}
+
+}  // namespace grounded::hal

@@ -1,0 +1,74 @@
+// A trial protocol (issue 6): which objects and blocks, how many trials, in which order, which
+// behaviours in sequence, and which of them are recorded with which sensors. Data, not code: the
+// thesis's chapters ship as graphs/protocols/*.yaml (format in docs/hal.md, "Protocols").
+//
+// Chapter 4: grasp block, position (uniform 40x40 cm), drop, push (recorded: RGB-D);
+// chapter 5: grasp block, position (Gaussian), then six recorded behaviours (audio + RGB-D),
+//            round robin over the 20 objects; chapter 6: the whole trial recorded by a colour
+//            camera at 15 fps, five blocks per object.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hal/behaviours/drop_points.h"
+#include "sim/objects/object_spec.h"
+
+namespace grounded::hal {
+
+enum class SensorKind { Rgbd, Camera, Audio, Proprio };
+const char* sensor_kind_name(SensorKind kind);  // "rgbd", "camera", "audio", "proprio"
+
+// One step of a trial. Behaviours: grasp_block, position_above, drop_block, push, grasp_object,
+// move_right, shake, flip, drop_object, wave, look (a still RGB-D frame of the scene).
+struct ProtocolStep {
+  std::string behaviour;
+  std::vector<SensorKind> record;  // empty: run, not recorded
+  bool records(SensorKind k) const;
+};
+
+// HSV ranges of a tracked feature in OpenCV units (H 0..179 and wraps when min > max; S, V 0..255):
+// the experimenter's knowledge of what colour the block, the hand and each object are.
+struct ColourRange {
+  int h_min = 0, h_max = 179, s_min = 0, s_max = 255, v_min = 0, v_max = 255;
+};
+
+struct DropPointSpec {
+  enum class Kind { Ch4, Ch5, Ch6 } kind = Kind::Ch5;
+  double sd_per_width = 0.25;  // ch5 only
+};
+
+enum class TrialOrder { RoundRobin, ObjectByObject };
+
+struct Protocol {
+  std::string name;
+  std::string file;                  // where it was read from ("" if built in code)
+  std::string object_set;            // a shipped set name ("ch5") or a path to an object-set file
+  std::vector<std::string> objects;  // subset of the set, in this order; empty = all, file order
+  std::vector<std::string> blocks{"small_block"};  // every object is tried with every block
+  int trials = 100;                  // per object and block
+  TrialOrder order = TrialOrder::RoundRobin;
+  DropPointSpec drop_points;
+  bool grasp_assist = true;          // sim only (WorldConfig.grasp_assist), logged per trial
+  int grasp_retries = 3;             // a failed grasp repeats the trial at most this often
+  bool replace_block = false;        // ch4: the experimenter puts a block that fell off back
+  bool look_first = true;            // a still RGB-D frame of each object before its first trial
+  std::vector<ProtocolStep> sequence;
+  // Non-empty: the whole trial is one interaction (behaviour "trial") recorded with these
+  // sensors, as chapter 6 films it; the steps' own `record` must then be empty.
+  std::vector<SensorKind> record_trial;
+  std::map<std::string, ColourRange> colours;  // "block", "hand", and per object name (else from its colour)
+};
+
+// Reads a protocol file. Errors are std::invalid_argument "FILE:LINE: field: reason".
+Protocol load_protocol(const std::string& path);
+// A shipped protocol by name ("ch4", "ch5", "ch5_novel", ...): graphs/protocols/<name>.yaml.
+Protocol load_shipped_protocol(const std::string& name);
+
+// A colour range around an RGB colour (0..1): hue +-10 degrees for saturated colours, a band of
+// low saturation and the colour's brightness for greys, white and black.
+ColourRange colour_range_for(float r, float g, float b);
+
+}  // namespace grounded::hal

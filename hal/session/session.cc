@@ -1,0 +1,236 @@
+#include "hal/session/session.h"
+
+#include <stdexcept>
+
+#include "hal/behaviours/block_behaviours.h"
+#include "hal/behaviours/object_behaviours.h"
+#include "hal/behaviours/push_wave.h"
+#include "hal/sim/sim_robot.h"
+#include "sim/world/experimenter.h"
+
+namespace grounded::hal {
+namespace {
+
+// SplitMix64 step (Steele, Lea, Flood 2014): mixes the parts of a trial's identity into its seed.
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  std::uint64_t z = h + 0x9E3779B97F4A7C15ull * (v + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// The experimenter's marks (sim::ExperimenterConfig defaults): where they put things, which is
+// all the behaviours may know of where things are.
+const Eigen::Vector2d kObjectMark{0.55, -0.10};
+const Eigen::Vector2d kBlockMark{0.45, -0.35};
+
+// The width of the object's upper edge (where the hand grasps it and what the ch5 drop-point
+// spread is proportional to): the rim upright, the former base flipped over.
+double upper_width(const sim::ObjectSpec& s) { return s.pose == sim::Pose::Upright ? s.top.x() : s.bottom.x(); }
+
+DropPointDistribution drop_points(const DropPointSpec& d, const sim::ObjectSpec& s) {
+  switch (d.kind) {
+    case DropPointSpec::Kind::Ch4: return DropPointDistribution::ch4();
+    case DropPointSpec::Kind::Ch5: return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
+    case DropPointSpec::Kind::Ch6: return DropPointDistribution::ch6();
+  }
+  return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
+}
+
+SimRobotConfig robot_config(const SessionOptions& o, std::uint64_t seed) {
+  SimRobotConfig c;
+  c.rig.add_noise = o.sensor_noise;
+  c.rig.seed = mix(seed, 0xC0FFEE);
+  c.image_buffer_capacity = 100000;  // the session drains after every behaviour; never drop a frame
+  c.sample_buffer_capacity = 10000000;
+  return c;
+}
+
+std::vector<sim::LabelledObject> select_objects(const Protocol& p) {
+  const bool is_file = p.object_set.find('/') != std::string::npos || p.object_set.find(".yaml") != std::string::npos;
+  auto all = is_file ? sim::load_object_set(p.object_set) : sim::load_shipped_object_set(p.object_set);
+  if (p.objects.empty()) return all;
+  std::vector<sim::LabelledObject> out;
+  for (const auto& name : p.objects) out.push_back(sim::find_object(all, name));
+  return out;
+}
+
+}  // namespace
+
+Session::Session(Protocol protocol, SessionOptions options)
+    : protocol_(std::move(protocol)), options_(std::move(options)) {
+  if (options_.trials >= 0) protocol_.trials = options_.trials;
+  objects_ = select_objects(protocol_);
+  const auto shipped_blocks = sim::load_shipped_blocks();
+  for (const auto& b : protocol_.blocks) blocks_.push_back(sim::find_block(shipped_blocks, b));
+  const int n_obj = static_cast<int>(objects_.size()), n_blk = static_cast<int>(blocks_.size());
+  if (protocol_.order == TrialOrder::RoundRobin) {
+    for (std::int64_t t = 0; t < protocol_.trials; ++t)
+      for (int o = 0; o < n_obj; ++o)
+        for (int b = 0; b < n_blk; ++b) schedule_.push_back({o, b, t});
+  } else {
+    for (int o = 0; o < n_obj; ++o)
+      for (int b = 0; b < n_blk; ++b)
+        for (std::int64_t t = 0; t < protocol_.trials; ++t) schedule_.push_back({o, b, t});
+  }
+  looked_.assign(objects_.size(), false);
+  progress_.trials_total = static_cast<std::int64_t>(schedule_.size());
+
+  sim::WorldConfig wc = options_.world;
+  wc.seed = options_.seed;
+  wc.grasp_assist = protocol_.grasp_assist;
+  world_ = std::make_unique<sim::World>(wc);
+  robot_ = std::make_unique<SimRobot>(*world_, robot_config(options_, options_.seed));
+  // The empty table, before the experimenter puts anything on it.
+  robot_->wait(0.06);
+  if (auto* cam = robot_->rgbd()) {
+    auto frames = cam->drain();
+    if (!frames.empty()) background_ = std::move(frames.back());
+  }
+  experimenter_ = std::make_unique<sim::Experimenter>(*world_);
+  discard_buffers();
+}
+
+Session::~Session() = default;
+
+void Session::discard_buffers() {
+  robot_->proprioception().drain();
+  if (auto* c = robot_->rgbd()) c->drain();
+  for (int i = 0; i < 2; ++i)
+    if (auto* c = robot_->camera(i)) c->drain();
+  if (auto* m = robot_->microphone()) m->drain();
+}
+
+bool Session::next(RecordedInteraction& out) {
+  while (ready_.empty()) {
+    if (next_trial_ >= schedule_.size()) return false;
+    const TrialRef t = schedule_[next_trial_];
+    if (run_trial(t)) {
+      for (auto& r : pending_) ready_.push_back(std::move(r));
+      pending_.clear();
+      ++next_trial_;
+      ++progress_.trials_done;
+      attempt_ = 0;
+    } else {
+      pending_.clear();
+      ++progress_.failed_attempts;
+      if (++attempt_ > protocol_.grasp_retries) {
+        // Given up: the trial is left out (nothing of it is emitted) and the session goes on, so
+        // one object the hand cannot hold does not cost the whole run; it is counted and named.
+        progress_.skipped.push_back(objects_[t.object].spec.name + "/" + std::to_string(t.trial) + " (" +
+                                    blocks_[t.block].name + ")");
+        ++next_trial_;
+        attempt_ = 0;
+      }
+    }
+    progress_.sim_seconds = world_->time();
+  }
+  out = std::move(ready_.front());
+  ready_.pop_front();
+  return true;
+}
+
+bool Session::run_trial(const TrialRef& t) {
+  const auto& object = objects_[t.object].spec;
+  trial_seed_ = mix(mix(mix(mix(options_.seed, t.object), t.block), t.trial), attempt_);
+  experimenter_->reset(object, blocks_[t.block], trial_seed_);
+  robot_->set_cameras_active(false);
+  discard_buffers();
+  if (protocol_.look_first && !looked_[t.object]) {
+    // A still frame of the object on the table, the arm at its ready pose, for visual models.
+    const ProtocolStep look{"look", {SensorKind::Rgbd}};
+    bool ok = true;
+    run_step(look, t, trial_seed_, ok, false);
+    looked_[t.object] = true;
+  }
+  const bool whole = !protocol_.record_trial.empty();
+  const ProtocolStep trial_step{"trial", protocol_.record_trial};
+  const bool trial_cameras = trial_step.records(SensorKind::Rgbd) || trial_step.records(SensorKind::Camera);
+  const std::int64_t start = robot_->now_ns();
+  if (whole) discard_buffers();
+  for (const ProtocolStep& step : protocol_.sequence) {
+    bool grasp_ok = true;
+    run_step(step, t, trial_seed_, grasp_ok, whole ? trial_cameras : false);
+    if (!grasp_ok) return false;
+    if (protocol_.replace_block && experimenter_->block_off_table()) experimenter_->replace_block();
+  }
+  if (whole) pending_.push_back(collect(trial_step, t, start));
+  robot_->set_cameras_active(false);
+  return true;
+}
+
+void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_t seed, bool& grasp_ok,
+                       bool whole_trial_cameras) {
+  const auto& object = objects_[t.object].spec;
+  const bool cameras = step.records(SensorKind::Rgbd) || step.records(SensorKind::Camera);
+  robot_->set_cameras_active(cameras || whole_trial_cameras);
+  // A recorded step starts from empty buffers; in a whole-trial recording they keep filling.
+  if (!step.record.empty()) discard_buffers();
+  const std::int64_t start = robot_->now_ns();
+  const std::string& b = step.behaviour;
+  if (b == "grasp_block") {
+    grasp_ok = grasp_block(*robot_, kBlockMark).grasped;
+  } else if (b == "position_above") {
+    position_above(*robot_, kObjectMark, drop_points(protocol_.drop_points, object), PositionAboveOptions{.seed = seed});
+  } else if (b == "drop_block") {
+    drop_block(*robot_);
+  } else if (b == "push") {
+    push(*robot_, kObjectMark, std::max(object.top.x(), object.bottom.x()), draw_push_direction(seed));
+  } else if (b == "grasp_object") {
+    grasp_ok = grasp_object(*robot_, kObjectMark, upper_width(object), object.height).grasped;
+  } else if (b == "move_right") {
+    move_right(*robot_);
+  } else if (b == "shake") {
+    shake(*robot_);
+  } else if (b == "flip") {
+    flip(*robot_);
+  } else if (b == "drop_object") {
+    drop_object(*robot_);
+  } else if (b == "wave") {
+    wave(*robot_);
+  } else if (b == "look") {
+    robot_->wait(0.05);
+  } else {
+    throw std::invalid_argument("unknown behaviour '" + b + "'");
+  }
+  if (!step.record.empty()) pending_.push_back(collect(step, t, start));
+}
+
+RecordedInteraction Session::collect(const ProtocolStep& step, const TrialRef& t, std::int64_t start_ns) {
+  const auto& lo = objects_[t.object];
+  RecordedInteraction r;
+  r.object = lo.spec.name;
+  r.block = blocks_[t.block].name;
+  r.behaviour = step.behaviour;
+  // Numbered per object across its blocks, so every interaction of an object has its own trial.
+  r.trial = t.block * std::int64_t(protocol_.trials) + t.trial;
+  r.attempt = attempt_;
+  r.seed = trial_seed_;
+  r.grasp_assist_engaged = experimenter_->grasp_assist_engaged_this_trial();
+  r.start_ns = start_ns;
+  r.end_ns = robot_->now_ns();
+  if (step.records(SensorKind::Rgbd) && robot_->rgbd()) r.rgbd = robot_->rgbd()->drain();
+  if (step.records(SensorKind::Camera) && robot_->camera(0)) r.camera = robot_->camera(0)->drain();
+  if (step.records(SensorKind::Proprio)) r.proprio = robot_->proprioception().drain();
+  if (step.records(SensorKind::Audio) && robot_->microphone()) {
+    auto blocks = robot_->microphone()->drain();
+    if (!blocks.empty()) {
+      r.audio = std::move(blocks.front());
+      for (std::size_t i = 1; i < blocks.size(); ++i)
+        r.audio.samples.insert(r.audio.samples.end(), blocks[i].samples.begin(), blocks[i].samples.end());
+    }
+  }
+  auto colour_of = [&](const std::string& key, const Eigen::Vector3f& rgb) {
+    const auto it = protocol_.colours.find(key);
+    return it != protocol_.colours.end() ? it->second : colour_range_for(rgb[0], rgb[1], rgb[2]);
+  };
+  r.colours["block"] = colour_of("block", blocks_[t.block].rgb);
+  r.colours["object"] = colour_of(lo.spec.base_name, lo.spec.rgb);
+  if (protocol_.colours.count("hand")) r.colours["hand"] = protocol_.colours.at("hand");
+  r.truth.label = lo.label == sim::Label::Container ? "container" : "non-container";
+  r.truth.block_inside = world_->block_inside(experimenter_->object_id(), experimenter_->block_id());
+  r.truth.block_off_table = experimenter_->block_off_table();
+  return r;
+}
+
+}  // namespace grounded::hal

@@ -1,0 +1,201 @@
+// hal.Session: runs a trial protocol on the robot and emits what its sensors recorded, one
+// behaviour (interaction) at a time, every packet tagged with the interaction's metadata.
+// The binding is the graph's `hal:` choice; today the `sim` binding (hal/session/session.h).
+// On replay (`grounded replay LOG` / `--hal replay:LOG`) the log stands in for this node.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "engine/registry.h"
+#include "hal/session/session.h"
+#include "nodes/data/image.h"
+#include "nodes/data/signals.h"
+#include "nodes/data/signals_node_util.h"
+#include "nodes/data/table.h"
+
+namespace grounded::robot {
+namespace {
+
+data::Table colour_table(const std::map<std::string, hal::ColourRange>& colours) {
+  data::Table t;
+  t.columns = {"h_min", "h_max", "s_min", "s_max", "v_min", "v_max"};
+  t.values.resize(Eigen::Index(colours.size()), 6);
+  Eigen::Index r = 0;
+  for (const auto& [name, c] : colours) {
+    t.rows.push_back(name);
+    t.values.row(r++) << c.h_min, c.h_max, c.s_min, c.s_max, c.v_min, c.v_max;
+  }
+  return t;
+}
+
+data::Table proprio_table(const std::vector<hal::ProprioSample>& samples) {
+  data::Table t;
+  if (samples.empty()) return t;
+  const Eigen::Index nq = samples[0].q.size(), nh = samples[0].hand.size();
+  for (Eigen::Index j = 0; j < nq; ++j) t.columns.push_back("q" + std::to_string(j + 1));
+  for (Eigen::Index j = 0; j < nq; ++j) t.columns.push_back("tau" + std::to_string(j + 1));
+  for (Eigen::Index j = 0; j < nh; ++j) t.columns.push_back("hand" + std::to_string(j + 1));
+  t.values.resize(Eigen::Index(samples.size()), 2 * nq + nh);
+  for (size_t i = 0; i < samples.size(); ++i)
+    t.values.row(Eigen::Index(i)) << samples[i].q.transpose(), samples[i].tau.transpose(), samples[i].hand.transpose();
+  return t;
+}
+
+}  // namespace
+
+class SessionNode : public Node {
+ public:
+  static Contract contract() {
+    return Contract("hal.Session",
+                    "Runs a trial protocol on the robot (sim binding) and emits every recorded sensor stream, per "
+                    "interaction, with metadata object/trial/behaviour/block/modality")
+        .output("rgb", "Image", "ZCam colour frames 640x480 (20 fps) of recorded behaviours, at their sensor time")
+        .output("depth", "DepthImage", "ZCam depth frames 320x240, same timestamps as rgb")
+        .output("camera", "Image", "left head camera frames 640x480 (15 fps) of behaviours recording 'camera'")
+        .output("audio", "Audio", "microphone, 44.1 kHz mono, one packet per interaction recording 'audio'")
+        .output("proprio", "Matrix", "per interaction recording 'proprio': 500 Hz rows q1..q7, tau1..tau7, hand joints")
+        .output("colours", "Matrix", "per interaction, at its start: HSV ranges (rows block, object[, hand]) of the "
+                                     "tracked features, the experimenter's knowledge (for vision.ColorBlobTracker)")
+        .output("interaction", "Matrix", "end-of-interaction marker at its end: one row start_s, end_s, trial, "
+                                         "attempt, rgbd_frames, camera_frames, audio_samples, grasp_assist")
+        .output("background", "Image", "one colour frame of the empty table, before anything is placed")
+        .output("truth", "TruthLabels", "at the end: each object's class from the object set (evaluation only)")
+        .param_string("protocol", std::nullopt,
+                      "a shipped protocol (ch4, ch5, ch5_novel, ...: graphs/protocols/<name>.yaml) or a protocol file")
+        .param_list("objects", ParamKind::StringList, nlohmann::json::array(),
+                    "a subset of the protocol's objects, in this order (e.g. a quick run); empty: the protocol's")
+        .param_int("trials", -1, "interactions per object and block; -1: the protocol's", -1, 1e7)
+        .param_int("seed", -1, "session seed; -1 derives it from the graph seed", -1, 9.0e18)
+        .param_bool("noise", true, "sensor noise (depth, pixels, room noise)")
+        .param_bool("progress", true, "print trials done, rate and time left on stderr");
+  }
+
+  Status open(Context& ctx) override {
+    return data::guarded(ctx, "", [&]() -> Status {
+      const auto name = ctx.param<std::string>("protocol");
+      const bool is_file = name.find('/') != std::string::npos || name.find(".yaml") != std::string::npos;
+      hal::Protocol p = is_file ? hal::load_protocol(ctx.input_path(name).string()) : hal::load_shipped_protocol(name);
+      const auto objects = ctx.param<std::vector<std::string>>("objects");
+      if (!objects.empty()) p.objects = objects;
+      hal::SessionOptions o;
+      o.seed = data::seed_param(ctx);
+      o.trials = int(ctx.param<int64_t>("trials"));
+      o.sensor_noise = ctx.param<bool>("noise");
+      session_ = std::make_unique<hal::Session>(std::move(p), o);
+      started_ = std::chrono::steady_clock::now();
+      return {};
+    });
+  }
+
+  Status process(Context& ctx) override {
+    if (!sent_background_) {
+      sent_background_ = true;
+      const auto& bg = session_->background();
+      if (!bg.colour.empty()) ctx.emit_at("background", data::Image{bg.colour}, bg.time_ns);
+    }
+    hal::RecordedInteraction r;
+    bool more = false;
+    try {
+      more = session_->next(r);
+    } catch (const std::exception& e) {
+      return node_error(ctx, e.what());
+    }
+    ctx.add_simulated_seconds(session_->progress().sim_seconds - sim_reported_);
+    sim_reported_ = session_->progress().sim_seconds;
+    if (!more) return finish(ctx);
+    emit_interaction(ctx, r);
+    show_progress(ctx, false);
+    return {};
+  }
+
+ private:
+  void emit_interaction(Context& ctx, hal::RecordedInteraction& r) {
+    Metadata base;
+    base.object = r.object;
+    base.trial = r.trial;
+    base.behaviour = r.behaviour;
+    base.block = r.block;
+    auto with = [&](const char* modality) {
+      Metadata m = base;
+      m.modality = modality;
+      return std::make_shared<const Metadata>(std::move(m));
+    };
+    const auto vision = with("vision");
+    ctx.emit_at("colours", colour_table(r.colours), r.start_ns, vision);
+    for (auto& f : r.rgbd) {
+      ctx.emit_at("rgb", data::Image{f.colour}, f.time_ns, vision);
+      ctx.emit_at("depth", data::DepthImage{f.depth}, f.time_ns, vision);
+    }
+    for (auto& f : r.camera) ctx.emit_at("camera", data::Image{f.image}, f.time_ns, vision);
+    if (!r.audio.samples.empty()) {
+      data::Audio a;
+      a.sample_rate = r.audio.sample_rate;
+      a.samples.reserve(r.audio.samples.size());
+      for (std::int16_t s : r.audio.samples) a.samples.push_back(float(s) / 32768.0f);
+      ctx.emit_at("audio", std::move(a), r.audio.time_ns, with("audio"));
+    }
+    if (!r.proprio.empty()) ctx.emit_at("proprio", proprio_table(r.proprio), r.proprio.front().time_ns, with("proprio"));
+    data::Table marker;
+    marker.columns = {"start_s", "end_s", "trial", "attempt", "rgbd_frames", "camera_frames", "audio_samples",
+                      "grasp_assist"};
+    marker.values.resize(1, 8);
+    marker.values << double(r.start_ns) * 1e-9, double(r.end_ns) * 1e-9, double(r.trial), double(r.attempt),
+        double(r.rgbd.size()), double(r.camera.size()), double(r.audio.samples.size()), r.grasp_assist_engaged ? 1 : 0;
+    // One past every sample of the interaction, so the marker follows its last frame.
+    ctx.emit_at("interaction", std::move(marker), r.end_ns + 1, base.object.empty() ? nullptr : with(""));
+    // What the protocol did, for the run's record (evaluation figures come from eval.* nodes).
+    auto& res = ctx.result();
+    auto& b = res["behaviours"][r.behaviour];
+    auto count = [&b](const char* key) { b[key] = b.contains(key) ? b[key].get<int64_t>() + 1 : 1; };
+    count("interactions");
+    if (r.grasp_assist_engaged) count("grasp_assist");
+    if (r.truth.block_inside) count("block_inside");
+    if (r.truth.block_off_table) count("block_off_table");
+  }
+
+  Status finish(Context& ctx) {
+    data::TruthLabels truth;
+    for (const auto& o : session_->objects()) {
+      truth.items.push_back(o.spec.name);
+      truth.classes.push_back(o.label == sim::Label::Container ? "container" : "non-container");
+    }
+    ctx.emit("truth", std::move(truth));
+    const auto& p = session_->progress();
+    auto& res = ctx.result();
+    res["protocol"] = session_->protocol().name;
+    res["trials"] = p.trials_done;
+    res["failed_attempts"] = p.failed_attempts;
+    res["skipped_trials"] = p.skipped;
+    if (!p.skipped.empty())
+      ctx.note(std::to_string(p.skipped.size()) + " trial(s) skipped after repeated failed grasps, e.g. " + p.skipped[0]);
+    res["objects"] = session_->objects().size();
+    show_progress(ctx, true);
+    ctx.stop();
+    return {};
+  }
+
+  // Display only: wall-clock rate and time left (never stored in results).
+  void show_progress(Context& ctx, bool final) {
+    if (!ctx.param<bool>("progress")) return;
+    const auto& p = session_->progress();
+    if (!final && p.trials_done == last_shown_) return;
+    last_shown_ = p.trials_done;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    const double rate = wall > 0 ? double(p.trials_done) / wall : 0.0;
+    const double left = rate > 0 ? double(p.trials_total - p.trials_done) / rate : 0.0;
+    char line[200];
+    std::snprintf(line, sizeof line, "trial %lld/%lld, %.2f trials/s, %.0f s left, %.0f s simulated%s",
+                  (long long)p.trials_done, (long long)p.trials_total, rate, left, p.sim_seconds,
+                  p.failed_attempts ? (", " + std::to_string(p.failed_attempts) + " failed grasps repeated").c_str() : "");
+    ctx.note(line);
+  }
+
+  std::unique_ptr<hal::Session> session_;
+  std::chrono::steady_clock::time_point started_;
+  bool sent_background_ = false;
+  double sim_reported_ = 0;
+  std::int64_t last_shown_ = -1;
+};
+GROUNDED_REGISTER_NODE(SessionNode);
+
+}  // namespace grounded::robot

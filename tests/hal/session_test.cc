@@ -1,0 +1,166 @@
+// hal::Protocol and hal::Session (issue 6): protocol files are checked with file:line errors; a
+// session runs the protocol's trials in order, records exactly the behaviours and sensors it
+// names, cut to each behaviour's span, and is deterministic for a seed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "hal/session/protocol.h"
+#include "hal/session/session.h"
+
+namespace grounded::hal {
+namespace {
+
+std::string write_protocol(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::path(GROUNDED_BINARY_DIR) / "tests" / "hal" / (name + ".yaml");
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    load_protocol(write_protocol("bad", text));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Protocol, ShippedProtocolsLoad) {
+  for (const char* name : {"ch4", "ch4_novel", "ch5", "ch5_novel", "ch6"}) {
+    const Protocol p = load_shipped_protocol(name);
+    EXPECT_EQ(p.name, name);
+    EXPECT_FALSE(p.sequence.empty());
+  }
+  const Protocol ch5 = load_shipped_protocol("ch5");
+  EXPECT_EQ(ch5.trials, 100);
+  EXPECT_EQ(ch5.order, TrialOrder::RoundRobin);
+  ASSERT_EQ(ch5.sequence.size(), 8u);
+  EXPECT_TRUE(ch5.sequence[0].record.empty());  // grasp block is not recorded
+  EXPECT_TRUE(ch5.sequence[2].records(SensorKind::Audio));
+  EXPECT_TRUE(ch5.sequence[7].records(SensorKind::Rgbd));
+  const Protocol ch6 = load_shipped_protocol("ch6");
+  EXPECT_EQ(ch6.blocks.size(), 5u);
+  EXPECT_EQ(ch6.record_trial, std::vector<SensorKind>{SensorKind::Camera});
+}
+
+TEST(Protocol, ErrorsNameTheLineAndTheField) {
+  const std::string head = "protocol: p\nobjects: ch5\n";
+  EXPECT_NE(error_of(head + "sequence: [grasp_block, juggle]\n").find("bad.yaml:3: sequence[1]: unknown behaviour 'juggle'"),
+            std::string::npos)
+      << error_of(head + "sequence: [grasp_block, juggle]\n");
+  EXPECT_NE(error_of(head + "trials: many\nsequence: [look]\n").find(":3: trials: expected an integer"), std::string::npos);
+  EXPECT_NE(error_of(head + "sequence:\n  - {behaviour: shake, record: [smell]}\n").find(":4: sequence[0].record[0]: unknown sensor 'smell'"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "sequnce: [look]\n").find(":3: sequnce: unknown key"), std::string::npos);
+  EXPECT_NE(error_of("objects: ch5\nsequence: [look]\n").find("protocol: missing"), std::string::npos);
+  EXPECT_NE(error_of(head + "sequence: [look]\ncolours: {block: {h: [0, 200]}}\n").find("colours.block.h: bounds must lie in 0..179"),
+            std::string::npos);
+}
+
+TEST(Protocol, ColourRangesFromObjectColours) {
+  const ColourRange red = colour_range_for(0.80f, 0.08f, 0.06f);  // hue ~1 degree: wraps around 0
+  EXPECT_GT(red.h_min, red.h_max);
+  const ColourRange green = colour_range_for(0.10f, 0.55f, 0.15f);  // hue ~127 degrees = 63 in OpenCV units
+  EXPECT_LE(green.h_min, 63);
+  EXPECT_GE(green.h_max, 63);
+  const ColourRange white = colour_range_for(0.95f, 0.95f, 0.95f);
+  EXPECT_EQ(white.h_min, 0);
+  EXPECT_EQ(white.h_max, 179);
+  EXPECT_LT(white.s_max, 80);
+  EXPECT_GT(white.v_min, 80);
+}
+
+// Two objects, one trial each, the drop and the grasp recorded: the interactions arrive in
+// protocol order with the sensors asked for, sized by the behaviours' durations.
+Protocol small_protocol() {
+  Protocol p = load_protocol(write_protocol("small", R"(protocol: small
+objects: ch5
+select: [red_bucket, red_bucket/flipped]
+trials: 1
+drop_points: {kind: ch5, sd_per_width: 0}
+look_first: true
+sequence:
+  - grasp_block
+  - position_above
+  - {behaviour: drop_block, record: [audio, rgbd, proprio]}
+  - {behaviour: grasp_object, record: [audio]}
+)"));
+  return p;
+}
+
+TEST(Session, RecordsTheNamedBehavioursAndSensorsInOrder) {
+  Session session(small_protocol(), SessionOptions{.seed = 3});
+  EXPECT_FALSE(session.background().colour.empty());
+  std::vector<RecordedInteraction> got;
+  RecordedInteraction r;
+  while (session.next(r)) got.push_back(std::move(r));
+  ASSERT_EQ(got.size(), 6u);  // per object: look, drop_block, grasp_object
+  const char* order[][2] = {{"red_bucket", "look"}, {"red_bucket", "drop_block"}, {"red_bucket", "grasp_object"},
+                            {"red_bucket/flipped", "look"}, {"red_bucket/flipped", "drop_block"},
+                            {"red_bucket/flipped", "grasp_object"}};
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].object, order[i][0]) << i;
+    EXPECT_EQ(got[i].behaviour, order[i][1]) << i;
+    EXPECT_EQ(got[i].trial, 0);
+    if (i > 0) EXPECT_GE(got[i].start_ns, got[i - 1].end_ns) << "interactions overlap";
+  }
+  const RecordedInteraction& drop = got[1];
+  const double span_s = double(drop.end_ns - drop.start_ns) * 1e-9;
+  EXPECT_NEAR(span_s, 1.5, 0.01);                                        // DropBlockOptions::settle_s
+  EXPECT_NEAR(double(drop.rgbd.size()), span_s * 20, 1.5);                 // ZCam 20 fps
+  EXPECT_NEAR(double(drop.audio.samples.size()), span_s * 44100, 0.01 * 44100);
+  EXPECT_NEAR(double(drop.proprio.size()), span_s * 500, 2);
+  for (const auto& f : drop.rgbd) {
+    EXPECT_GE(f.time_ns, drop.start_ns);
+    EXPECT_LE(f.time_ns, drop.end_ns);
+    EXPECT_EQ(f.colour.cols, 640);
+    EXPECT_EQ(f.depth.cols, 320);
+  }
+  EXPECT_TRUE(got[2].rgbd.empty()) << "grasp_object records audio only";
+  EXPECT_FALSE(got[2].audio.samples.empty());
+  EXPECT_EQ(got[0].rgbd.size(), 1u) << "look takes one still frame";
+  // Dropped straight above the centre (s.d. 0): inside the upright bucket, not the flipped one.
+  EXPECT_TRUE(drop.truth.block_inside);
+  EXPECT_FALSE(got[4].truth.block_inside);
+  EXPECT_EQ(drop.truth.label, "container");
+  EXPECT_EQ(got[4].truth.label, "non-container");
+  EXPECT_EQ(session.progress().trials_done, 2);
+  EXPECT_TRUE(drop.colours.count("block") && drop.colours.count("object"));
+}
+
+std::uint64_t hash_interactions(std::uint64_t seed) {
+  Session session(small_protocol(), SessionOptions{.seed = seed});
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* p, size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  RecordedInteraction r;
+  while (session.next(r)) {
+    for (const auto& f : r.rgbd) {
+      mix(f.colour.data, f.colour.total() * f.colour.elemSize());
+      mix(f.depth.data, f.depth.total() * f.depth.elemSize());
+    }
+    mix(r.audio.samples.data(), r.audio.samples.size() * sizeof(std::int16_t));
+    for (const auto& p : r.proprio) mix(p.q.data(), sizeof(double) * size_t(p.q.size()));
+  }
+  return h;
+}
+
+TEST(Session, SameSeedSameSensorBytes) {
+  const std::uint64_t a = hash_interactions(5);
+  EXPECT_EQ(a, hash_interactions(5));
+  EXPECT_NE(a, hash_interactions(6));
+}
+
+TEST(Session, UnknownObjectIsAnError) {
+  Protocol p = small_protocol();
+  p.objects = {"red_buckett"};
+  EXPECT_THROW(Session(p, SessionOptions{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace grounded::hal
