@@ -3,18 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/render/counter_rng.h"
 #include "sim/robot/robot.h"
 
 namespace grounded::sim {
 namespace {
 
-// SplitMix64 (Steele, Lea, Flood 2014): independent seeds for each camera from one seed.
-std::uint64_t derive(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+// Independent seeds for each sensor from one seed: output `stream` of a SplitMix64 generator
+// started at `seed` (mix64 adds the increment once more before mixing).
+std::uint64_t derive(std::uint64_t seed, std::uint64_t stream) { return mix64(seed + 0x9E3779B97F4A7C15ull * stream); }
 
 ZCamOptions zcam_options(const SensorRigConfig& c) {
   ZCamOptions o;
