@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 
 #include "sim/render/cameras.h"
@@ -112,6 +113,31 @@ TEST(RenderGolden, RecycledFrameMemoryLeavesNoTrace) {
     EXPECT_EQ(h, 0x629327d25c63ae01ULL);  // the ZCamOnePass value
     cam.capture(other, look_at({0.3, 0.4, 1.1}, {0.6, 0, 0.75}), 9);  // released at once: its memory is next
   }
+}
+
+TEST(RenderGolden, CamerasSharingOneRasterizerGiveTheirOwnFrames) {
+  // The rig's three cameras draw with one Rasterizer: interleaved captures must equal those of
+  // cameras with their own.
+  const SceneView scene = demo_tabletop_scene();
+  const Eigen::Isometry3d left = look_at({-0.06, 0.05, 1.45}, {0.55, -0.1, 0.75});
+  ZCamOptions zo;
+  zo.seed = 5;
+  ColourCameraOptions co;
+  co.seed = 21;
+  ZCam own_zcam(zo);
+  ColourCamera own_head(co);
+  auto shared = std::make_shared<Rasterizer>();
+  ZCam zcam(zo, shared);
+  ColourCamera head(co, shared);
+  for (std::uint64_t frame : {3u, 4u}) {
+    const cv::Mat h = head.capture(scene, left, frame);
+    const RgbdFrame z = zcam.capture(scene, demo_head_camera_pose(), frame);
+    EXPECT_EQ(hash_of(h), hash_of(own_head.capture(scene, left, frame))) << frame;
+    const RgbdFrame want = own_zcam.capture(scene, demo_head_camera_pose(), frame);
+    EXPECT_EQ(hash_of(z.depth, hash_of(z.colour)), hash_of(want.depth, hash_of(want.colour))) << frame;
+  }
+  const RgbdFrame again = zcam.capture(scene, demo_head_camera_pose(), 3);
+  EXPECT_EQ(hash_of(again.depth, hash_of(again.colour)), 0x629327d25c63ae01ULL);  // the ZCamOnePass value
 }
 
 }  // namespace
