@@ -38,6 +38,12 @@ WamDriver::WamDriver(CanBus& bus, WamDriverOptions options)
   require_range(o.position_margin_rad >= 0 && o.position_margin_rad <= 0.2, "position_margin_rad must be in [0, 0.2]");
   require_range(o.limits.dof() == 7, "limits must have 7 joints");
   LimitChecker check(o.limits);  // throws for inconsistent limits
+  // Limits may be narrowed, never widened beyond the WAM's.
+  const JointLimits w = wam_limits();
+  for (int i = 0; i < 7; ++i)
+    require_range(o.limits.lower[i] >= w.lower[i] && o.limits.upper[i] <= w.upper[i] &&
+                      o.limits.max_velocity[i] <= w.max_velocity[i] && o.limits.max_torque[i] <= w.max_torque[i],
+                  "limits of joint " + std::to_string(i + 1) + " are wider than the WAM's (hal::wam_limits())");
   require_range(o.hand_mt_per_newton > 0 && std::isfinite(o.hand_mt_per_newton), "hand_mt_per_newton must be > 0");
   require_range(o.enumerate_timeout_ns > 0 && o.wake_spacing_ns >= 0 && o.wake_quiet_ns >= 0 && o.ready_timeout_ns > 0,
                 "start-up times must be >= 0 (timeouts > 0)");
