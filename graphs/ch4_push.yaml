@@ -8,14 +8,17 @@ description: >
 params:
   objects: []       # a subset of the object set for a quick run; [] = all of them
   trials: 100        # pushes per object (thesis: 100)
-  delta: 10          # px: moving when displaced more than this over two frames
+  # px: moving when displaced more than this between two consecutive frames. The thesis's 10 px
+  # belongs to its ZCam placement; the simulated ZCam sees 10 cm of push as ~35 px, and a push of
+  # 16 cm/s moves the object ~3-4 px a frame, so 10 px would never see it move: scaled to 3.
+  delta: 3
   width: 5           # box filter width (frames)
 hal: {binding: sim}
 nodes:
   - id: session
     type: hal.Session
     params: {protocol: ch4, trials: "${trials}", objects: "${objects}"}
-    outputs: {rgb: rgb, depth: depth, colours: colours, background: background, truth: truth}
+    outputs: {rgb: rgb, depth: depth, colours: colours, background: background, truth: truth, report: session, interaction_truth: interactions}
 
   # --- what happened: outcome classes of the pushes -----------------------------------------
   - id: track
@@ -85,6 +88,6 @@ nodes:
 
   - id: summary
     type: eval.Summary
-    inputs: {in: [outcome_classes, categories, misclassified, novel, novel.misclassified, scores]}
+    inputs: {in: [outcome_classes, categories, misclassified, novel, novel.misclassified, scores, session, interactions]}
   - {id: write_features, type: io.WriteCsv, params: {path: co_movement.csv}, inputs: {in: features}}
   - {id: write_history, type: io.WriteCsv, params: {path: outcome_counts.csv}, inputs: {in: history}}

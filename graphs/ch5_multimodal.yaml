@@ -18,7 +18,7 @@ nodes:
   - id: session
     type: hal.Session
     params: {protocol: ch5, trials: "${trials}", objects: "${objects}"}
-    outputs: {rgb: rgb, depth: depth, audio: audio, colours: colours, background: background, truth: truth}
+    outputs: {rgb: rgb, depth: depth, audio: audio, colours: colours, background: background, truth: truth, report: session, interaction_truth: interactions}
 
   - foreach: {behaviour: "${behaviours}"}
     include: parts/ch5_audio_features.yaml
@@ -58,7 +58,7 @@ nodes:
     outputs: {crop: novel_views}
   - id: pca
     type: learn.Pca
-    params: {components: 5}
+    params: {variance_fraction: 0.9}   # thesis: the first 5 components held ~90%
     inputs: {samples: views, queries: novel_views}
     outputs: {projected: views_pca, projected_queries: novel_views_pca}
   - id: visual_model
@@ -73,4 +73,4 @@ nodes:
 
   - id: summary
     type: eval.Summary
-    inputs: {in: ["combinations.*", "unified.*", novel, novel.misclassified]}
+    inputs: {in: ["combinations.*", "unified.*", novel, novel.misclassified, session, interactions]}

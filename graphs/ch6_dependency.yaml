@@ -8,6 +8,7 @@ description: >
   X-means categories.
 params:
   objects: []       # a subset of the object set for a quick run; [] = all of them
+  blocks: []        # a subset of the five blocks; [] = all of them
   trials: 1          # trials per object and block (thesis: 1, i.e. 5 per object)
   window: 45
   alpha: 0.05
@@ -15,8 +16,8 @@ hal: {binding: sim}
 nodes:
   - id: session
     type: hal.Session
-    params: {protocol: ch6, trials: "${trials}", objects: "${objects}"}
-    outputs: {camera: camera, colours: colours, truth: truth}
+    params: {protocol: ch6, trials: "${trials}", objects: "${objects}", blocks: "${blocks}"}
+    outputs: {camera: camera, colours: colours, truth: truth, report: session, interaction_truth: interactions}
   - id: track
     type: vision.ColorBlobTracker
     params: {features: [{name: hand}, {name: block}, {name: object}]}
@@ -61,5 +62,5 @@ nodes:
     outputs: {scores: scores, misclassified: misclassified}
   - id: summary
     type: eval.Summary
-    inputs: {in: [categories, misclassified, scores, outcome_classes]}
+    inputs: {in: [categories, misclassified, scores, outcome_classes, session, interactions]}
   - {id: write_occurrence, type: io.WriteCsv, params: {path: occurrence.csv}, inputs: {in: occurrence}}

@@ -20,7 +20,10 @@ struct PushOptions {
   double hand_half_depth = 0.04; // m from the grasp point to the hand's pushing face (palm and finger bulk)
   double push_height = 0.10;     // m: grasp point; the open fingertips ~1.5 cm above the table
   double clear_height = 0.35;    // m: travel above everything to the start
-  double travel_s = 2.5, descend_s = 1.5, push_s = 2.0, retreat_s = 1.0;
+  // push_s: 13 cm in 0.8 s (16 cm/s). The thesis gives no speed, but its movement threshold of
+  // 10 px per two frames at 20 fps means a push must move the object ~5 px a frame to be seen
+  // moving: ~15 cm/s at the ZCam's distance. A 2 s push was never detected as movement.
+  double travel_s = 2.5, descend_s = 1.5, push_s = 0.8, retreat_s = 1.0;
 };
 // Opens the hand, comes down beside the object on the side away from `direction`, pushes
 // gap + distance along it, and rises. The direction is the protocol's draw.

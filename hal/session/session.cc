@@ -6,18 +6,14 @@
 #include "hal/behaviours/object_behaviours.h"
 #include "hal/behaviours/push_wave.h"
 #include "hal/sim/sim_robot.h"
+#include "sim/render/counter_rng.h"
 #include "sim/world/experimenter.h"
 
 namespace grounded::hal {
 namespace {
 
-// SplitMix64 step (Steele, Lea, Flood 2014): mixes the parts of a trial's identity into its seed.
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
-  std::uint64_t z = h + 0x9E3779B97F4A7C15ull * (v + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+// Mixes one part of a trial's identity into its seed (SplitMix64's output function).
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return sim::mix64(h + 0x9E3779B97F4A7C15ull * v); }
 
 // The experimenter's marks (sim::ExperimenterConfig defaults): where they put things, which is
 // all the behaviours may know of where things are.

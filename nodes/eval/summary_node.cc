@@ -7,6 +7,7 @@
 //   categories                               -> summary.categories: number of clusters
 // What a packet becomes depends on its type and field name:
 //   Labels, field "misclassified": the item names; other Labels: the number of clusters (labels >= 0);
+//   TruthLabels of interactions "<object>/<trial>/<behaviour>": counts per behaviour and class;
 //   Matrix from eval.InformationGain (field "scores"): information_gain, baseline_mean, baseline_sd,
 //   purity, ari; any other one-row Matrix: <field>_<column> for each column (or <field> if it has
 //   one unnamed column).
@@ -61,7 +62,19 @@ class SummaryNode : public Node {
       }
       return {};
     }
-    if (!p.holds<data::Table>()) return node_error(ctx, "stream '" + stream + "': expects Labels or a Matrix, got " + p.type().name);
+    if (p.holds<data::TruthLabels>()) {
+      // Ground truth per interaction (hal.Session interaction_truth): counts of each class per
+      // behaviour, the item's last part ("<object>/<trial>/<behaviour>").
+      const auto& t = p.get<data::TruthLabels>();
+      for (size_t i = 0; i < t.items.size() && i < t.classes.size(); ++i) {
+        const auto cut = t.items[i].rfind('/');
+        auto& n = (*at)[field][cut == std::string::npos ? t.items[i] : t.items[i].substr(cut + 1)][t.classes[i]];
+        n = n.is_null() ? 1 : n.get<int64_t>() + 1;
+      }
+      return {};
+    }
+    if (!p.holds<data::Table>())
+      return node_error(ctx, "stream '" + stream + "': expects Labels, TruthLabels or a Matrix, got " + p.type().name);
     const auto& t = p.get<data::Table>();
     if (t.values.rows() != 1) return node_error(ctx, "stream '" + stream + "': expects a one-row Matrix");
     for (Eigen::Index c = 0; c < t.values.cols(); ++c) {

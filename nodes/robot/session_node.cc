@@ -60,10 +60,16 @@ class SessionNode : public Node {
                                          "attempt, rgbd_frames, camera_frames, audio_samples, grasp_assist")
         .output("background", "Image", "one colour frame of the empty table, before anything is placed")
         .output("truth", "TruthLabels", "at the end: each object's class from the object set (evaluation only)")
+        .output("interaction_truth", "TruthLabels",
+                "at the end: per interaction <object>/<trial>/<behaviour>, block_inside, block_outside or "
+                "block_off_table at its end, from the simulation's ground truth (evaluation only)")
+        .output("report", "Matrix", "at the end: one row trials, skipped_trials, failed_attempts, objects, simulated_s")
         .param_string("protocol", std::nullopt,
                       "a shipped protocol (ch4, ch5, ch5_novel, ...: graphs/protocols/<name>.yaml) or a protocol file")
         .param_list("objects", ParamKind::StringList, nlohmann::json::array(),
                     "a subset of the protocol's objects, in this order (e.g. a quick run); empty: the protocol's")
+        .param_list("blocks", ParamKind::StringList, nlohmann::json::array(),
+                    "blocks to use instead of the protocol's (names in graphs/objects/blocks.yaml); empty: the protocol's")
         .param_int("trials", -1, "interactions per object and block; -1: the protocol's", -1, 1e7)
         .param_int("seed", -1, "session seed; -1 derives it from the graph seed", -1, 9.0e18)
         .param_bool("noise", true, "sensor noise (depth, pixels, room noise)")
@@ -77,6 +83,8 @@ class SessionNode : public Node {
       hal::Protocol p = is_file ? hal::load_protocol(ctx.input_path(name).string()) : hal::load_shipped_protocol(name);
       const auto objects = ctx.param<std::vector<std::string>>("objects");
       if (!objects.empty()) p.objects = objects;
+      const auto blocks = ctx.param<std::vector<std::string>>("blocks");
+      if (!blocks.empty()) p.blocks = blocks;
       hal::SessionOptions o;
       o.seed = data::seed_param(ctx);
       o.trials = int(ctx.param<int64_t>("trials"));
@@ -143,16 +151,14 @@ class SessionNode : public Node {
         double(r.rgbd.size()), double(r.camera.size()), double(r.audio.samples.size()), r.grasp_assist_engaged ? 1 : 0;
     // One past every sample of the interaction, so the marker follows its last frame.
     ctx.emit_at("interaction", std::move(marker), r.end_ns + 1, base.object.empty() ? nullptr : with(""));
-    // What the protocol did, for the run's record (evaluation figures come from eval.* nodes).
-    auto& res = ctx.result();
-    auto& b = res["behaviours"][r.behaviour];
-    auto count = [&b](const char* key) { b[key] = b.contains(key) ? b[key].get<int64_t>() + 1 : 1; };
-    count("interactions");
-    if (r.grasp_assist_engaged) count("grasp_assist");
-    if (r.truth.block_inside) count("block_inside");
-    if (r.truth.block_off_table) count("block_off_table");
+    // Ground truth of the interaction, kept apart for evaluation (a TruthLabels stream at the end).
+    truth_items_.push_back(data::item_name(base, 0) + "/" + r.behaviour);
+    truth_classes_.push_back(r.truth.block_off_table ? "block_off_table"
+                                                     : r.truth.block_inside ? "block_inside" : "block_outside");
   }
 
+  // Everything the session reports travels on streams (not in this node's result), so that a
+  // replay of a recorded session, which replaces this node by the log, reproduces it.
   Status finish(Context& ctx) {
     data::TruthLabels truth;
     for (const auto& o : session_->objects()) {
@@ -160,15 +166,15 @@ class SessionNode : public Node {
       truth.classes.push_back(o.label == sim::Label::Container ? "container" : "non-container");
     }
     ctx.emit("truth", std::move(truth));
+    ctx.emit("interaction_truth", data::TruthLabels{std::move(truth_items_), std::move(truth_classes_)});
     const auto& p = session_->progress();
-    auto& res = ctx.result();
-    res["protocol"] = session_->protocol().name;
-    res["trials"] = p.trials_done;
-    res["failed_attempts"] = p.failed_attempts;
-    res["skipped_trials"] = p.skipped;
-    if (!p.skipped.empty())
-      ctx.note(std::to_string(p.skipped.size()) + " trial(s) skipped after repeated failed grasps, e.g. " + p.skipped[0]);
-    res["objects"] = session_->objects().size();
+    data::Table report;
+    report.columns = {"trials", "skipped_trials", "failed_attempts", "objects", "simulated_s"};
+    report.values.resize(1, 5);
+    report.values << double(p.trials_done), double(p.skipped.size()), double(p.failed_attempts),
+        double(session_->objects().size()), p.sim_seconds;
+    ctx.emit("report", std::move(report));
+    for (const auto& s : p.skipped) ctx.note("skipped after repeated failed grasps: " + s);
     show_progress(ctx, true);
     ctx.stop();
     return {};
@@ -195,6 +201,7 @@ class SessionNode : public Node {
   bool sent_background_ = false;
   double sim_reported_ = 0;
   std::int64_t last_shown_ = -1;
+  std::vector<std::string> truth_items_, truth_classes_;
 };
 GROUNDED_REGISTER_NODE(SessionNode);
 

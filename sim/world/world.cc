@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 
 #include "sim/objects/shell.h"
@@ -82,6 +83,7 @@ World::World(WorldConfig config)
   if (config_.arms < 1 || config_.arms > 2) throw std::invalid_argument("WorldConfig.arms must be 1 or 2");
   ensure_ode_initialised();
   dRandSetSeed(static_cast<unsigned long>(config_.seed));
+  ode_random_state_ = static_cast<unsigned long>(config_.seed);
   world_.reset(dWorldCreate());
   space_.reset(dHashSpaceCreate(nullptr));
   dHashSpaceSetLevels(space_.get(), -4, 2);
@@ -324,6 +326,7 @@ Robot& World::robot() {
 void World::reset(std::uint64_t seed) {
   config_.seed = seed;
   dRandSetSeed(static_cast<unsigned long>(seed));
+  ode_random_state_ = static_cast<unsigned long>(seed);
   dJointGroupEmpty(contacts_.get());
   previous_pairs_.clear();
   touching_.clear();
@@ -479,10 +482,24 @@ void World::emit_contact_events() {
   touching_ = std::move(pairs);
 }
 
+namespace {
+// ODE keeps one random generator per process (QuickStep draws from it) and is not safe to step
+// from two threads at once. Worlds step one at a time, each with its own generator state, so
+// two worlds in one process (two sessions of a graph, on any thread count) never disturb each
+// other's results.
+std::mutex& ode_step_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
 void World::step() {
+  std::lock_guard<std::mutex> lock(ode_step_mutex());
+  dRandSetSeed(ode_random_state_);
   if (robot_) robot_->before_step(time_);
   collide();
   dWorldQuickStep(world_.get(), config_.dt);
+  ode_random_state_ = dRandGetSeed();
   ++steps_;
   time_ = static_cast<double>(steps_) * config_.dt;
   emit_contact_events();

@@ -168,6 +168,7 @@ class World {
   SimBody table_;
   double time_ = 0;
   std::uint64_t steps_ = 0;
+  unsigned long ode_random_state_ = 0;  // this world's state of ODE's process-wide generator
 };
 
 }  // namespace grounded::sim

@@ -1,3 +1,7 @@
 # Shipped graphs: every one validates (so every node type they use is
 # registered and linked), and the quick start gives its known answer.
 grounded_add_test(test_graphs SOURCES shipped_graphs_test.cc LIBS grounded_engine grounded_nodes LABELS graph)
+# The chapter graphs end to end on the simulation at small trial counts (needs the CLI for the
+# SIGKILL test).
+grounded_add_test(test_chapters SOURCES chapters_test.cc LIBS grounded_engine grounded_nodes LABELS graph)
+add_dependencies(test_chapters grounded)
