@@ -25,6 +25,7 @@ nodes:
     outputs: {frames: tracked_frames}
   - id: flow_cap
     type: vision.FlowCap
+    params: {roi_margin: 64}   # flow only around the hand, block and object: the same cap, far cheaper
     inputs: {image: camera, frames: tracked_frames}
     outputs: {track: track}
   - id: movement

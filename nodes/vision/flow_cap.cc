@@ -31,7 +31,7 @@ cv::Mat farneback_flow(const cv::Mat& prev, const cv::Mat& next, const FlowCapOp
 
 double FlowCap::max_flow_in(const cv::Rect& box) const {
   if (flow_mag_.empty()) return 0.0;
-  const cv::Rect r = box & cv::Rect(0, 0, flow_mag_.cols, flow_mag_.rows);
+  const cv::Rect r = (box - flow_origin_) & cv::Rect(0, 0, flow_mag_.cols, flow_mag_.rows);
   if (r.empty()) return 0.0;
   double hi = 0.0;
   cv::minMaxLoc(flow_mag_(r), nullptr, &hi);
@@ -63,7 +63,29 @@ std::vector<Eigen::VectorXd> FlowCap::update(const cv::Mat& bgr, const std::vect
   }
   if (gray.size() != prev_gray_.size()) throw std::invalid_argument("image: size changed within an interaction");
   if (raw.size() != prev_raw_.size()) throw std::invalid_argument("positions: feature count changed within an interaction");
-  const cv::Mat flow = farneback_flow(prev_gray_, gray, options_);
+  cv::Rect roi(0, 0, gray.cols, gray.rows);
+  if (options_.roi_margin >= 0) {
+    cv::Rect blobs;
+    for (size_t f = 0; f < raw.size(); ++f)
+      for (const cv::Rect& b : {raw[f].box, prev_raw_[f].box})
+        if (!b.empty()) blobs = blobs.empty() ? b : (blobs | b);
+    const int m = options_.roi_margin;
+    roi = blobs.empty() ? cv::Rect() : cv::Rect(blobs.x - m, blobs.y - m, blobs.width + 2 * m, blobs.height + 2 * m) & roi;
+  }
+  flow_origin_ = roi.tl();
+  const cv::Mat flow = roi.empty() ? cv::Mat() : farneback_flow(prev_gray_(roi), gray(roi), options_);
+  if (flow.empty()) {
+    flow_mag_.release();
+    prev_gray_ = gray;
+    prev_raw_ = raw;
+    std::vector<Eigen::VectorXd> still(raw.size());
+    for (size_t f = 0; f < raw.size(); ++f) {
+      still[f] = raw[f].position;
+      still[f].head(2) = prev_out_[f].head(2);  // nothing seen: hold the last position
+    }
+    prev_out_ = still;
+    return still;
+  }
   std::vector<cv::Mat> xy;
   cv::split(flow, xy);
   cv::magnitude(xy[0], xy[1], flow_mag_);

@@ -59,7 +59,9 @@ class FlowCapNode : public Node {
         .param_float("still_threshold", 0.5, "largest flow in the blob below this (px/frame) = still", 0.0)
         .param_int("winsize", 15, "Farneback averaging window (px)", 1)
         .param_int("levels", 3, "Farneback pyramid levels beyond the first", 0, 10)
-        .param_int("iterations", 3, "Farneback iterations per level", 1, 100);
+        .param_int("iterations", 3, "Farneback iterations per level", 1, 100)
+        .param_int("roi_margin", -1,
+                   "flow only around the blobs, grown by this many px (much faster); -1: over the whole frame", -1, 10000);
   }
 
   Status open(Context& ctx) override {
@@ -70,6 +72,7 @@ class FlowCapNode : public Node {
       o.winsize = ctx.param<int>("winsize");
       o.levels = ctx.param<int>("levels");
       o.iterations = ctx.param<int>("iterations");
+      o.roi_margin = ctx.param<int>("roi_margin");
       cap_ = std::make_unique<FlowCap>(o);
       return {};
     });

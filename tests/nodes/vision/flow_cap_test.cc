@@ -28,11 +28,13 @@ struct FlowRun {
   std::vector<double> raw_x, out_x, max_flow;
 };
 
-FlowRun track(const std::vector<cv::Point>& path, int flicker_frame) {
+FlowRun track(const std::vector<cv::Point>& path, int flicker_frame, int roi_margin = -1) {
   BlobTrackerOptions o;
   o.features = {{"block", green_range(), 0.0}};
   ColorBlobTracker tracker(o);
-  FlowCap cap;
+  FlowCapOptions fo;
+  fo.roi_margin = roi_margin;
+  FlowCap cap(fo);
   FlowRun run;
   for (size_t t = 0; t < path.size(); ++t) {
     const cv::Mat img = frame(path[t], int(t) == flicker_frame);
@@ -68,6 +70,20 @@ TEST(FlowCap, MovingBlobPassesThroughAndAFlickerJumpIsCapped) {
   EXPECT_GT(step, 0.0);
   EXPECT_LE(step, 1.5 * 6.0 + 1e-9) << "capped at 1.5 x the largest flow (a few px), not a 300 px jump";
   EXPECT_LT(std::abs(flick.out_x[6] - path[6].x), 10.0);
+}
+
+// Flow computed only around the blobs (roi_margin) gives the same capped track as over the whole
+// frame: a moving blob passes, a flicker far away is still capped (its box joins the region).
+TEST(FlowCap, FlowAroundTheBlobsOnlyGivesTheSameTrack) {
+  std::vector<cv::Point> path;
+  for (int t = 0; t < 10; ++t) path.emplace_back(60 + 4 * t, 100);
+  for (int flicker : {-1, 6}) {
+    const FlowRun whole = track(path, flicker), roi = track(path, flicker, 64);
+    for (size_t t = 0; t < path.size(); ++t) {
+      EXPECT_NEAR(roi.out_x[t], whole.out_x[t], 0.5) << "frame " << t << " flicker " << flicker;
+      if (t > 0) EXPECT_NEAR(roi.max_flow[t], whole.max_flow[t], 0.5) << "frame " << t;
+    }
+  }
 }
 
 TEST(FlowCap, CapIsOneAndAHalfTimesTheLargestFlow) {
