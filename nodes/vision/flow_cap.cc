@@ -30,17 +30,48 @@ cv::Mat farneback_flow(const cv::Mat& prev, const cv::Mat& next, const FlowCapOp
 }
 
 double FlowCap::max_flow_in(const cv::Rect& box) const {
-  if (flow_mag_.empty()) return 0.0;
-  const cv::Rect r = (box - flow_origin_) & cv::Rect(0, 0, flow_mag_.cols, flow_mag_.rows);
-  if (r.empty()) return 0.0;
+  // The field that covers most of the box (a feature's own region, or the whole frame).
+  const FlowField* best = nullptr;
+  int best_area = 0;
+  for (const auto& f : flow_) {
+    const int a = (box & f.where).area();
+    if (a > best_area) best = &f, best_area = a;
+  }
+  if (!best) return 0.0;
+  const cv::Rect r = (box & best->where) - best->where.tl();
   double hi = 0.0;
-  cv::minMaxLoc(flow_mag_(r), nullptr, &hi);
+  cv::minMaxLoc(best->magnitude(r), nullptr, &hi);
   return hi;
+}
+
+void FlowCap::compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& raw) {
+  flow_.clear();
+  const cv::Rect frame(0, 0, gray.cols, gray.rows);
+  std::vector<cv::Rect> regions;
+  if (options_.roi_margin < 0) {
+    regions.push_back(frame);
+  } else {
+    const int m = options_.roi_margin;
+    for (size_t f = 0; f < raw.size(); ++f) {
+      cv::Rect b = raw[f].box.empty() ? prev_raw_[f].box : prev_raw_[f].box.empty() ? raw[f].box : (raw[f].box | prev_raw_[f].box);
+      if (b.empty()) continue;
+      regions.push_back(cv::Rect(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m) & frame);
+    }
+  }
+  for (const cv::Rect& r : regions) {
+    if (r.width < 2 || r.height < 2) continue;
+    const cv::Mat flow = farneback_flow(prev_gray_(r), gray(r), options_);
+    std::vector<cv::Mat> xy;
+    cv::split(flow, xy);
+    FlowField field{r, {}};
+    cv::magnitude(xy[0], xy[1], field.magnitude);
+    flow_.push_back(std::move(field));
+  }
 }
 
 void FlowCap::reset() {
   prev_gray_.release();
-  flow_mag_.release();
+  flow_.clear();
   prev_raw_.clear();
   prev_out_.clear();
 }
@@ -63,32 +94,7 @@ std::vector<Eigen::VectorXd> FlowCap::update(const cv::Mat& bgr, const std::vect
   }
   if (gray.size() != prev_gray_.size()) throw std::invalid_argument("image: size changed within an interaction");
   if (raw.size() != prev_raw_.size()) throw std::invalid_argument("positions: feature count changed within an interaction");
-  cv::Rect roi(0, 0, gray.cols, gray.rows);
-  if (options_.roi_margin >= 0) {
-    cv::Rect blobs;
-    for (size_t f = 0; f < raw.size(); ++f)
-      for (const cv::Rect& b : {raw[f].box, prev_raw_[f].box})
-        if (!b.empty()) blobs = blobs.empty() ? b : (blobs | b);
-    const int m = options_.roi_margin;
-    roi = blobs.empty() ? cv::Rect() : cv::Rect(blobs.x - m, blobs.y - m, blobs.width + 2 * m, blobs.height + 2 * m) & roi;
-  }
-  flow_origin_ = roi.tl();
-  const cv::Mat flow = roi.empty() ? cv::Mat() : farneback_flow(prev_gray_(roi), gray(roi), options_);
-  if (flow.empty()) {
-    flow_mag_.release();
-    prev_gray_ = gray;
-    prev_raw_ = raw;
-    std::vector<Eigen::VectorXd> still(raw.size());
-    for (size_t f = 0; f < raw.size(); ++f) {
-      still[f] = raw[f].position;
-      still[f].head(2) = prev_out_[f].head(2);  // nothing seen: hold the last position
-    }
-    prev_out_ = still;
-    return still;
-  }
-  std::vector<cv::Mat> xy;
-  cv::split(flow, xy);
-  cv::magnitude(xy[0], xy[1], flow_mag_);
+  compute_flow(gray, raw);
   std::vector<Eigen::VectorXd> out(raw.size());
   for (size_t f = 0; f < raw.size(); ++f) {
     const Eigen::VectorXd& prev = prev_out_[f];

@@ -44,8 +44,8 @@ struct FlowCapOptions {
   int iterations = 3;
   int poly_n = 5;
   double poly_sigma = 1.2;
-  // >= 0: flow is computed only inside the bounding box of the features' blobs (this frame's and
-  // the last), grown by this many pixels, instead of over the whole frame: what the cap reads is
+  // >= 0: flow is computed only around each feature's blob (the box of this frame's and the last
+  // one's), grown by this many pixels, instead of over the whole frame: what the cap reads is
   // the flow inside the blobs, and a 640x480 Farneback pass costs ~100 ms. The pyramid needs room
   // at the region's borders: 64 px matched the whole-frame flow in the blobs within 0.5 px in the
   // tests, 24 px did not. -1: the whole frame.
@@ -80,9 +80,17 @@ class FlowCap {
   const FlowCapOptions& options() const { return options_; }
 
  private:
+  void compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& raw);
+
   FlowCapOptions options_;
-  cv::Mat prev_gray_, flow_mag_;
-  cv::Point flow_origin_{0, 0};  // where flow_mag_ sits in the frame (its ROI's corner)
+  // The last flow magnitudes: one field over the whole frame, or one per feature region
+  // (roi_margin >= 0); each with the frame rectangle it covers.
+  struct FlowField {
+    cv::Rect where;
+    cv::Mat magnitude;
+  };
+  cv::Mat prev_gray_;
+  std::vector<FlowField> flow_;
   std::vector<RawPosition> prev_raw_;
   std::vector<Eigen::VectorXd> prev_out_;
 };
