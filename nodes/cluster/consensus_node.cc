@@ -2,6 +2,7 @@
 // nodes/cluster/consensus.h), from a LabelSet or from a user's CSV read with
 // io.ReadCsv (items x labellings, a negative cell = missing).
 #include <map>
+#include <set>
 
 #include "engine/registry.h"
 #include "nodes/cluster/consensus.h"
@@ -26,7 +27,10 @@ class ConsensusNode : public Node {
         .param_int("k_max", 10, "largest number of consensus clusters tried", 1, 100000)
         .param_list("methods", ParamKind::StringList, nlohmann::json{"cspa", "hgpa", "mcla"},
                     "consensus functions to try: cspa, hgpa, mcla")
-        .param_int("seed", -1, "partitioner seed; -1 derives it from the graph seed and node id", -1, 9.0e18);
+        .param_int("seed", -1, "partitioner seed; -1 derives it from the graph seed and node id", -1, 9.0e18)
+        .param_bool("skip_single_cluster", true,
+                    "leave out labellings that put every item in one cluster: they say nothing about how to split, "
+                    "and with NMI(constant, constant) = 1 they reward a one-cluster consensus (unless all are such)");
   }
 
   // Labellings may arrive on different streams at different times: gather them, decide at the end.
@@ -43,6 +47,20 @@ class ConsensusNode : public Node {
     if (labelings_.empty()) return {};
     return data::guarded(ctx, "", [&]() -> Status {
       for (auto& l : labelings_) l.resize(items_.size(), -1);  // items first seen in a later labelling
+      std::vector<std::vector<int>> used;
+      std::vector<std::string> used_names, skipped;
+      for (size_t q = 0; q < labelings_.size(); ++q) {
+        std::set<int> clusters;
+        for (int c : labelings_[q])
+          if (c >= 0) clusters.insert(c);
+        if (ctx.param<bool>("skip_single_cluster") && clusters.size() < 2) {
+          skipped.push_back(names_[q]);
+        } else {
+          used.push_back(labelings_[q]);
+          used_names.push_back(names_[q]);
+        }
+      }
+      if (used.empty()) used = labelings_, used_names = names_, skipped.clear();
       ConsensusOptions options;
       options.k_min = ctx.param<int>("k_min");
       options.k_max = ctx.param<int>("k_max");
@@ -50,7 +68,7 @@ class ConsensusNode : public Node {
       for (const auto& m : ctx.param<std::vector<std::string>>("methods"))
         options.methods.push_back(parse_consensus_method(m));
       options.seed = data::seed_param(ctx);
-      const ConsensusResult r = consensus(labelings_, options);
+      const ConsensusResult r = consensus(used, options);
 
       ctx.emit("labels", data::Labels{any_named_ ? items_ : std::vector<std::string>{}, r.labels});
       ctx.emit("anmi", anmi_table(r, options));
@@ -58,8 +76,8 @@ class ConsensusNode : public Node {
       for (const auto& c : r.candidates)
         candidates.push_back({{"method", to_string(c.method)}, {"k", c.k}, {"anmi", c.anmi}});
       ctx.result() = {{"method", to_string(r.method)}, {"k", r.k},         {"clusters", r.clusters},
-                      {"anmi", r.anmi},                {"labelings", labelings_.size()},
-                      {"labeling_names", names_},
+                      {"anmi", r.anmi},                {"labelings", used.size()},
+                      {"labeling_names", used_names},  {"skipped_single_cluster", skipped},
                       {"items", r.labels.size()},      {"candidates", candidates}};
       return {};
     });

@@ -28,6 +28,27 @@ const char* kAgreeing =
     "item,audio,vision,touch\n"
     "a,0,1,0\nb,0,1,0\nc,0,1,-1\nd,1,0,1\ne,1,0,1\nf,1,0,1\n";
 
+// Labellings that put every item in one cluster (chapter 5's grasp and move: IG 0) say nothing
+// about a split; counted, they made the one-cluster consensus win (NMI of two constant
+// labellings is 1). They are left out unless every labelling is one.
+const char* kMostlyConstant =
+    "item,grasp,move,flip,shake,drop\n"
+    "a,0,0,0,1,0\nb,0,0,0,1,0\nc,0,0,0,1,0\nd,0,0,1,0,0\ne,0,0,1,0,0\nf,0,0,1,0,0\n";
+
+TEST(ConsensusNode, OneClusterLabellingsAreLeftOut) {
+  const auto out = run_graph("consensus_constant", graph("{k_min: 2, k_max: 3, seed: 3}"),
+                             {{"labelings.csv", kMostlyConstant}});
+  ASSERT_TRUE(out.ok()) << failure_text(out);
+  const auto& r = results(out);
+  EXPECT_EQ(r["labels"]["labels"], nlohmann::json::parse("[0,0,0,1,1,1]"));
+  EXPECT_EQ(r["consensus"]["labelings"], 2);
+  EXPECT_EQ(r["consensus"]["skipped_single_cluster"], nlohmann::json::parse(R"(["grasp","move","drop"])"));
+  const auto kept = run_graph("consensus_constant_kept", graph("{k_min: 2, k_max: 3, seed: 3, skip_single_cluster: false}"),
+                              {{"labelings.csv", kMostlyConstant}});
+  ASSERT_TRUE(kept.ok()) << failure_text(kept);
+  EXPECT_EQ(results(kept)["consensus"]["labelings"], 5);
+}
+
 TEST(ConsensusNode, AgreeingLabellingsGiveTheirPartitionWithAnmiOne) {
   const auto out = run_graph("consensus_agree", graph("{k_min: 2, k_max: 3, methods: [cspa, mcla], seed: 3}"),
                              {{"labelings.csv", kAgreeing}});
