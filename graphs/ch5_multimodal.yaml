@@ -38,6 +38,21 @@ nodes:
     inputs: {labels: unified.k, truth: truth}
     outputs: {scores: unified.scores, misclassified: unified.misclassified}
 
+  # --- robustness (c), thesis §5.4.2: the 12 occurrence vectors concatenated, X-means directly
+  - id: concatenate
+    type: cluster.JoinColumns
+    inputs: {in: ["occurrence_*"]}
+    outputs: {out: joined_occurrences}
+  - id: categorise_concatenated
+    type: cluster.XMeans
+    params: {k_min: 1, k_max: "${categories_max}"}
+    inputs: {points: joined_occurrences}
+    outputs: {labels: concatenated.clusters}
+  - id: evaluate_concatenated
+    type: eval.InformationGain
+    inputs: {labels: concatenated.clusters, truth: truth}
+    outputs: {scores: concatenated.scores, misclassified: concatenated.misclassified}
+
   # --- the visual model: PCA of one depth crop per object, 3-NN, 30 novel objects ----------
   - id: crop
     type: vision.ObjectCrop
@@ -73,4 +88,4 @@ nodes:
 
   - id: summary
     type: eval.Summary
-    inputs: {in: ["combinations.*", "unified.*", novel, novel.misclassified, session, interactions]}
+    inputs: {in: ["combinations.*", "unified.*", "concatenated.*", novel, novel.misclassified, session, interactions]}

@@ -88,6 +88,9 @@ TEST(Chapter5, TwelveCombinationsConsensusAndNovelObjects) {
   EXPECT_GE(s["unified"]["k"].get<int>(), 1);
   EXPECT_TRUE(s["unified"].contains("information_gain"));
   EXPECT_EQ(s["novel_total"].get<int>(), 30);
+  // Robustness (c): the 12 occurrence vectors concatenated and clustered directly.
+  EXPECT_GE(s["concatenated"]["clusters"].get<int>(), 1);
+  EXPECT_TRUE(s["concatenated"].contains("information_gain"));
   // The drop lands inside an upright container in most trials (ground truth, counted only in
   // the session's record): the physics made it happen.
   EXPECT_GE(s["interactions"]["drop_block"].value("block_inside", 0), 2);
