@@ -12,6 +12,19 @@
 
 namespace grounded::sim {
 
+namespace {
+// ODE keeps one random generator per process (QuickStep draws from it) and is not safe to step
+// from two threads at once. Worlds step one at a time, each with its own generator state, so
+// two worlds in one process (two sessions of a graph, on any thread count) never disturb each
+// other's results.
+// Bodies are also created and removed under it, so a reset never lands inside another's step.
+std::mutex& ode_step_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
+
 // What a geom's user data points at: its body id (-1 = table) and a creation serial that fixes
 // the order in which contacts are generated.
 struct World::GeomTag {
@@ -82,7 +95,8 @@ World::World(WorldConfig config)
     throw std::invalid_argument("WorldConfig.max_contacts_per_pair must be in 1..16");
   if (config_.arms < 1 || config_.arms > 2) throw std::invalid_argument("WorldConfig.arms must be 1 or 2");
   ensure_ode_initialised();
-  dRandSetSeed(static_cast<unsigned long>(config_.seed));
+  // ODE's generator is process-wide: this world's state is installed only inside step(), under
+  // the step lock (writing it here could land in the middle of another world's step).
   ode_random_state_ = static_cast<unsigned long>(config_.seed);
   world_.reset(dWorldCreate());
   space_.reset(dHashSpaceCreate(nullptr));
@@ -222,6 +236,7 @@ int World::create_body(const std::string& name, BodyKind kind, std::vector<Primi
 }
 
 int World::load_object(const ObjectSpec& spec, const Placement& where) {
+  std::lock_guard<std::mutex> lock(ode_step_mutex());
   MassModel m;
   m.mass = spec.mass;
   const Eigen::Isometry3d world_from_rest =
@@ -251,6 +266,7 @@ bool World::block_inside(int object_id, int block_id) const {
 }
 
 int World::load_block(const BlockSpec& spec, const Placement& where) {
+  std::lock_guard<std::mutex> lock(ode_step_mutex());
   MassModel m;
   m.mass = spec.mass;
   const double half_height = spec.shape == BlockShape::Box ? 0.5 * spec.size.z() : 0.5 * spec.size.x();
@@ -261,6 +277,7 @@ int World::load_block(const BlockSpec& spec, const Placement& where) {
 }
 
 void World::remove_body(int id) {
+  std::lock_guard<std::mutex> lock(ode_step_mutex());
   SimBody& b = mutable_body(id);
   if (b.kind == BodyKind::RobotLink) throw std::invalid_argument("remove_body: body " + std::to_string(id) + " is part of the robot");
   dJointGroupEmpty(contacts_.get());
@@ -324,9 +341,9 @@ Robot& World::robot() {
 }
 
 void World::reset(std::uint64_t seed) {
+  std::lock_guard<std::mutex> lock(ode_step_mutex());
   config_.seed = seed;
-  dRandSetSeed(static_cast<unsigned long>(seed));
-  ode_random_state_ = static_cast<unsigned long>(seed);
+  ode_random_state_ = static_cast<unsigned long>(seed);  // installed by step() (see the constructor)
   dJointGroupEmpty(contacts_.get());
   previous_pairs_.clear();
   touching_.clear();
@@ -481,17 +498,6 @@ void World::emit_contact_events() {
   previous_pairs_ = std::move(now);
   touching_ = std::move(pairs);
 }
-
-namespace {
-// ODE keeps one random generator per process (QuickStep draws from it) and is not safe to step
-// from two threads at once. Worlds step one at a time, each with its own generator state, so
-// two worlds in one process (two sessions of a graph, on any thread count) never disturb each
-// other's results.
-std::mutex& ode_step_mutex() {
-  static std::mutex m;
-  return m;
-}
-}  // namespace
 
 void World::step() {
   std::lock_guard<std::mutex> lock(ode_step_mutex());
