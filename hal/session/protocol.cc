@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 
@@ -98,6 +99,10 @@ ColourRange colour(const std::string& file, const YAML::Node& n, const std::stri
 
 }  // namespace
 
+bool names_a_file(const std::string& reference) {
+  return reference.find('/') != std::string::npos || reference.find(".yaml") != std::string::npos;
+}
+
 const char* sensor_kind_name(SensorKind kind) {
   switch (kind) {
     case SensorKind::Rgbd: return "rgbd";
@@ -128,8 +133,10 @@ Protocol load_protocol(const std::string& path) {
   p.name = scalar<std::string>(path, root["protocol"], "protocol", "a name");
   if (!root["objects"]) fail(path, root, "objects", "missing (an object set name or file)");
   p.object_set = scalar<std::string>(path, root["objects"], "objects", "an object set");
-  if (const auto n = root["select"]) p.objects = string_list(path, n, "select");
-  if (const auto n = root["blocks"]) p.blocks = string_list(path, n, "blocks");
+  if (names_a_file(p.object_set) && std::filesystem::path(p.object_set).is_relative())
+    p.object_set = (std::filesystem::path(path).parent_path() / p.object_set).string();
+  if (const auto n = root["select"]) p.objects = string_list(path, n, "select"), p.select_line = n.Mark().line + 1;
+  if (const auto n = root["blocks"]) p.blocks = string_list(path, n, "blocks"), p.blocks_line = n.Mark().line + 1;
   if (p.blocks.empty()) fail(path, root["blocks"], "blocks", "needs at least one block");
   if (const auto n = root["trials"]) {
     p.trials = scalar<int>(path, n, "trials", "an integer");

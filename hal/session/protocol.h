@@ -45,7 +45,7 @@ enum class TrialOrder { RoundRobin, ObjectByObject };
 struct Protocol {
   std::string name;
   std::string file;                  // where it was read from ("" if built in code)
-  std::string object_set;            // a shipped set name ("ch5") or a path to an object-set file
+  std::string object_set;            // a shipped set name ("ch5") or an object-set file (relative to `file`'s folder)
   std::vector<std::string> objects;  // subset of the set, in this order; empty = all, file order
   std::vector<std::string> blocks{"small_block"};  // every object is tried with every block
   int trials = 100;                  // per object and block
@@ -60,7 +60,12 @@ struct Protocol {
   // sensors, as chapter 6 films it; the steps' own `record` must then be empty.
   std::vector<SensorKind> record_trial;
   std::map<std::string, ColourRange> colours;  // "block", "hand", and per object name (else from its colour)
+  int select_line = 0, blocks_line = 0;          // where `select` and `blocks` are (0: not in the file)
 };
+
+// Whether a protocol or object-set reference names a file (a path or a .yaml name) rather than
+// a shipped one ("ch5").
+bool names_a_file(const std::string& reference);
 
 // Reads a protocol file. Errors are std::invalid_argument "FILE:LINE: field: reason".
 Protocol load_protocol(const std::string& path);

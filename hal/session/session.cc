@@ -15,11 +15,6 @@ namespace {
 // Mixes one part of a trial's identity into its seed (SplitMix64's output function).
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return sim::mix64(h + 0x9E3779B97F4A7C15ull * v); }
 
-// The experimenter's marks (sim::ExperimenterConfig defaults): where they put things, which is
-// all the behaviours may know of where things are.
-const Eigen::Vector2d kObjectMark{0.55, -0.10};
-const Eigen::Vector2d kBlockMark{0.45, -0.35};
-
 // The width of the object's upper edge (where the hand grasps it and what the ch5 drop-point
 // spread is proportional to): the rim upright, the former base flipped over.
 double upper_width(const sim::ObjectSpec& s) { return s.pose == sim::Pose::Upright ? s.top.x() : s.bottom.x(); }
@@ -42,12 +37,24 @@ SimRobotConfig robot_config(const SessionOptions& o, std::uint64_t seed) {
   return c;
 }
 
+// "FILE:LINE: field: " of a protocol field, for errors found when the session starts.
+std::string where(const Protocol& p, int line, const char* field) {
+  return (p.file.empty() ? std::string("protocol '") + p.name + "'" : p.file + (line > 0 ? ":" + std::to_string(line) : "")) +
+         ": " + field + ": ";
+}
+
 std::vector<sim::LabelledObject> select_objects(const Protocol& p) {
-  const bool is_file = p.object_set.find('/') != std::string::npos || p.object_set.find(".yaml") != std::string::npos;
-  auto all = is_file ? sim::load_object_set(p.object_set) : sim::load_shipped_object_set(p.object_set);
+  auto all = names_a_file(p.object_set) ? sim::load_object_set(p.object_set) : sim::load_shipped_object_set(p.object_set);
   if (p.objects.empty()) return all;
   std::vector<sim::LabelledObject> out;
-  for (const auto& name : p.objects) out.push_back(sim::find_object(all, name));
+  for (const auto& name : p.objects) {
+    try {
+      out.push_back(sim::find_object(all, name));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where(p, p.select_line, p.select_line > 0 ? "select" : "objects (a session's subset)") +
+                                  e.what() + " '" + p.object_set + "'");
+    }
+  }
   return out;
 }
 
@@ -58,7 +65,13 @@ Session::Session(Protocol protocol, SessionOptions options)
   if (options_.trials >= 0) protocol_.trials = options_.trials;
   objects_ = select_objects(protocol_);
   const auto shipped_blocks = sim::load_shipped_blocks();
-  for (const auto& b : protocol_.blocks) blocks_.push_back(sim::find_block(shipped_blocks, b));
+  for (const auto& b : protocol_.blocks) {
+    try {
+      blocks_.push_back(sim::find_block(shipped_blocks, b));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(where(protocol_, protocol_.blocks_line, protocol_.blocks_line > 0 ? "blocks" : "blocks (a session's subset)") + e.what());
+    }
+  }
   const int n_obj = static_cast<int>(objects_.size()), n_blk = static_cast<int>(blocks_.size());
   if (protocol_.order == TrialOrder::RoundRobin) {
     for (std::int64_t t = 0; t < protocol_.trials; ++t)
@@ -83,7 +96,7 @@ Session::Session(Protocol protocol, SessionOptions options)
     auto frames = cam->drain();
     if (!frames.empty()) background_ = std::move(frames.back());
   }
-  experimenter_ = std::make_unique<sim::Experimenter>(*world_);
+  experimenter_ = std::make_unique<sim::Experimenter>(*world_, experimenter_config_);
   discard_buffers();
 }
 
@@ -165,15 +178,15 @@ void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_
   const std::int64_t start = robot_->now_ns();
   const std::string& b = step.behaviour;
   if (b == "grasp_block") {
-    grasp_ok = grasp_block(*robot_, kBlockMark).grasped;
+    grasp_ok = grasp_block(*robot_, block_mark()).grasped;
   } else if (b == "position_above") {
-    position_above(*robot_, kObjectMark, drop_points(protocol_.drop_points, object), PositionAboveOptions{.seed = seed});
+    position_above(*robot_, object_mark(), drop_points(protocol_.drop_points, object), PositionAboveOptions{.seed = seed});
   } else if (b == "drop_block") {
     drop_block(*robot_);
   } else if (b == "push") {
-    push(*robot_, kObjectMark, std::max(object.top.x(), object.bottom.x()), draw_push_direction(seed));
+    push(*robot_, object_mark(), std::max(object.top.x(), object.bottom.x()), draw_push_direction(seed));
   } else if (b == "grasp_object") {
-    grasp_ok = grasp_object(*robot_, kObjectMark, upper_width(object), object.height).grasped;
+    grasp_ok = grasp_object(*robot_, object_mark(), upper_width(object), object.height).grasped;
   } else if (b == "move_right") {
     move_right(*robot_);
   } else if (b == "shake") {

@@ -29,11 +29,9 @@
 #include "hal/interfaces/sensors.h"
 #include "hal/session/protocol.h"
 #include "sim/objects/object_spec.h"
+#include "sim/world/experimenter.h"
 #include "sim/world/world.h"
 
-namespace grounded::sim {
-class Experimenter;
-}
 
 namespace grounded::hal {
 
@@ -97,8 +95,14 @@ class Session {
   RecordedInteraction collect(const ProtocolStep& step, const TrialRef& t, std::int64_t start_ns);
   void discard_buffers();
 
+  // The experimenter's marks: where they put the object and the block, which is all the
+  // behaviours may know of where things are (never the world's poses).
+  Eigen::Vector2d object_mark() const { return {experimenter_config_.object_mark.x, experimenter_config_.object_mark.y}; }
+  Eigen::Vector2d block_mark() const { return {experimenter_config_.block_mark.x, experimenter_config_.block_mark.y}; }
+
   Protocol protocol_;
   SessionOptions options_;
+  sim::ExperimenterConfig experimenter_config_;
   std::vector<sim::LabelledObject> objects_;
   std::vector<sim::BlockSpec> blocks_;
   std::vector<TrialRef> schedule_;

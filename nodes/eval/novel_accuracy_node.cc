@@ -37,7 +37,7 @@ class NovelAccuracyNode : public Node {
     return data::guarded(ctx, "", [&]() -> Status {
       const data::MatchedTruth train =
           data::match_truth(latest_["categories"].get<data::Labels>(), latest_["train_truth"].get<data::TruthLabels>());
-      // Majority class per category; ties go to the class named first in the training truth.
+      // Majority class per category; a tie goes to the class first in name order.
       std::map<int, std::map<int, int>> votes;
       for (size_t i = 0; i < train.items.size(); ++i)
         if (train.clusters[i] >= 0) ++votes[train.clusters[i]][train.truth[i]];

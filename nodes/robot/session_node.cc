@@ -79,12 +79,13 @@ class SessionNode : public Node {
   Status open(Context& ctx) override {
     return data::guarded(ctx, "", [&]() -> Status {
       const auto name = ctx.param<std::string>("protocol");
-      const bool is_file = name.find('/') != std::string::npos || name.find(".yaml") != std::string::npos;
-      hal::Protocol p = is_file ? hal::load_protocol(ctx.input_path(name).string()) : hal::load_shipped_protocol(name);
+      hal::Protocol p = hal::names_a_file(name) ? hal::load_protocol(ctx.input_path(name).string())
+                                                : hal::load_shipped_protocol(name);
+      // A subset given to the node is the node's param, not the protocol file's field.
       const auto objects = ctx.param<std::vector<std::string>>("objects");
-      if (!objects.empty()) p.objects = objects;
+      if (!objects.empty()) p.objects = objects, p.select_line = 0;
       const auto blocks = ctx.param<std::vector<std::string>>("blocks");
-      if (!blocks.empty()) p.blocks = blocks;
+      if (!blocks.empty()) p.blocks = blocks, p.blocks_line = 0;
       hal::SessionOptions o;
       o.seed = data::seed_param(ctx);
       o.trials = int(ctx.param<int64_t>("trials"));

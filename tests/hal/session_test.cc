@@ -156,10 +156,23 @@ TEST(Session, SameSeedSameSensorBytes) {
   EXPECT_NE(a, hash_interactions(6));
 }
 
-TEST(Session, UnknownObjectIsAnError) {
+std::string session_error(const Protocol& p) {
+  try {
+    Session s(p, SessionOptions{});
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Session, UnknownObjectOrBlockNamesTheFileLineAndField) {
   Protocol p = small_protocol();
-  p.objects = {"red_buckett"};
-  EXPECT_THROW(Session(p, SessionOptions{}), std::invalid_argument);
+  p.objects.push_back("red_buckett");
+  EXPECT_NE(session_error(p).find("small.yaml:3: select: no object 'red_buckett'"), std::string::npos) << session_error(p);
+  p = small_protocol();
+  p.blocks = {"tenis_ball"};
+  EXPECT_NE(session_error(p).find("blocks (a session's subset): no block 'tenis_ball'"), std::string::npos)
+      << session_error(p);
 }
 
 }  // namespace
