@@ -167,11 +167,16 @@ Protocol load_protocol(const std::string& path) {
     if (p.grasp_retries < 0) fail(path, n, "grasp_retries", "must be >= 0");
   }
   if (const auto n = root["replace_block"]) p.replace_block = scalar<bool>(path, n, "replace_block", "true or false");
-  if (const auto n = root["look_first"]) p.look_first = scalar<bool>(path, n, "look_first", "true or false");
+  if (const auto n = root["look_first"])
+    p.look_first = scalar<bool>(path, n, "look_first", "true or false"), p.look_first_line = n.Mark().line + 1;
   const auto seq = root["sequence"];
   if (!seq || !seq.IsSequence() || seq.size() == 0) fail(path, seq ? seq : root, "sequence", "expected a non-empty list of behaviours");
-  for (std::size_t i = 0; i < seq.size(); ++i) p.sequence.push_back(step(path, seq[i], "sequence[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    p.sequence.push_back(step(path, seq[i], "sequence[" + std::to_string(i) + "]"));
+    p.sequence.back().line = seq[i].Mark().line + 1;
+  }
   if (const auto r = root["record_trial"]) {
+    p.record_trial_line = r.Mark().line + 1;
     if (!r.IsSequence()) fail(path, r, "record_trial", "expected a list of sensors");
     for (std::size_t i = 0; i < r.size(); ++i)
       p.record_trial.push_back(sensor_kind(path, r[i], "record_trial[" + std::to_string(i) + "]"));

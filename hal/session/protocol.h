@@ -26,6 +26,7 @@ const char* sensor_kind_name(SensorKind kind);  // "rgbd", "camera", "audio", "p
 struct ProtocolStep {
   std::string behaviour;
   std::vector<SensorKind> record;  // empty: run, not recorded
+  int line = 0;                    // where it is in the protocol file (0: not from a file)
   bool records(SensorKind k) const;
 };
 
@@ -61,6 +62,7 @@ struct Protocol {
   std::vector<SensorKind> record_trial;
   std::map<std::string, ColourRange> colours;  // "block", "hand", and per object name (else from its colour)
   int select_line = 0, blocks_line = 0;          // where `select` and `blocks` are (0: not in the file)
+  int look_first_line = 0, record_trial_line = 0;  // likewise
 };
 
 // Whether a protocol or object-set reference names a file (a path or a .yaml name) rather than

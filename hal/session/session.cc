@@ -5,7 +5,6 @@
 #include "hal/behaviours/block_behaviours.h"
 #include "hal/behaviours/object_behaviours.h"
 #include "hal/behaviours/push_wave.h"
-#include "hal/sim/sim_robot.h"
 #include "sim/render/counter_rng.h"
 #include "sim/world/experimenter.h"
 
@@ -26,15 +25,6 @@ DropPointDistribution drop_points(const DropPointSpec& d, const sim::ObjectSpec&
     case DropPointSpec::Kind::Ch6: return DropPointDistribution::ch6();
   }
   return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
-}
-
-SimRobotConfig robot_config(const SessionOptions& o, std::uint64_t seed) {
-  SimRobotConfig c;
-  c.rig.add_noise = o.sensor_noise;
-  c.rig.seed = mix(seed, 0xC0FFEE);
-  c.image_buffer_capacity = 100000;  // the session drains after every behaviour; never drop a frame
-  c.sample_buffer_capacity = 10000000;
-  return c;
 }
 
 // "FILE:LINE: field: " of a protocol field, for errors found when the session starts.
@@ -60,7 +50,9 @@ std::vector<sim::LabelledObject> select_objects(const Protocol& p) {
 
 }  // namespace
 
-Session::Session(Protocol protocol, SessionOptions options)
+Session::Session(Protocol protocol, SessionOptions options) : Session(std::move(protocol), std::move(options), nullptr) {}
+
+Session::Session(Protocol protocol, SessionOptions options, std::unique_ptr<SessionBinding> binding)
     : protocol_(std::move(protocol)), options_(std::move(options)) {
   if (options_.trials >= 0) protocol_.trials = options_.trials;
   objects_ = select_objects(protocol_);
@@ -84,20 +76,57 @@ Session::Session(Protocol protocol, SessionOptions options)
   }
   looked_.assign(objects_.size(), false);
   progress_.trials_total = static_cast<std::int64_t>(schedule_.size());
+  start(std::move(binding));
+}
 
-  sim::WorldConfig wc = options_.world;
-  wc.seed = options_.seed;
-  wc.grasp_assist = protocol_.grasp_assist;
-  world_ = std::make_unique<sim::World>(wc);
-  robot_ = std::make_unique<SimRobot>(*world_, robot_config(options_, options_.seed));
+void Session::start(std::unique_ptr<SessionBinding> binding) {
+  if (!binding) {
+    SessionBindingSettings s;
+    s.seed = options_.seed;
+    s.sensor_noise = options_.sensor_noise;
+    s.grasp_assist = protocol_.grasp_assist;
+    s.world = options_.world;
+    s.experimenter = experimenter_config_;
+    s.operator_prompt = options_.operator_prompt;
+    s.wam_bus_monitor = options_.wam_bus_monitor;
+    binding = make_session_binding(options_.binding, s);
+  }
+  binding_ = std::move(binding);
+  robot_ = &binding_->robot();
+  check_sensors();
   // The empty table, before the experimenter puts anything on it.
   robot_->wait(0.06);
   if (auto* cam = robot_->rgbd()) {
     auto frames = cam->drain();
     if (!frames.empty()) background_ = std::move(frames.back());
   }
-  experimenter_ = std::make_unique<sim::Experimenter>(*world_, experimenter_config_);
   discard_buffers();
+}
+
+// Every sensor the protocol records must exist on the binding, before anything moves.
+void Session::check_sensors() const {
+  auto has = [&](SensorKind k) {
+    switch (k) {
+      case SensorKind::Rgbd: return robot_->rgbd() != nullptr;
+      case SensorKind::Camera: return robot_->camera(0) != nullptr;
+      case SensorKind::Audio: return robot_->microphone() != nullptr;
+      case SensorKind::Proprio: return true;
+    }
+    return true;
+  };
+  auto refuse = [&](int line, const std::string& field, const std::string& behaviour, SensorKind k) {
+    throw std::invalid_argument(where(protocol_, line, field.c_str()) + "'" + behaviour + "' records " +
+                                sensor_kind_name(k) + ", but the " + binding_->name() + " binding has no " +
+                                sensor_kind_name(k) + " sensor: " + binding_->why_no_sensor());
+  };
+  for (std::size_t i = 0; i < protocol_.sequence.size(); ++i)
+    for (SensorKind k : protocol_.sequence[i].record)
+      if (!has(k)) refuse(protocol_.sequence[i].line, "sequence[" + std::to_string(i) + "]", protocol_.sequence[i].behaviour, k);
+  for (SensorKind k : protocol_.record_trial)
+    if (!has(k)) refuse(protocol_.record_trial_line, "record_trial", "trial", k);
+  if (protocol_.look_first && !has(SensorKind::Rgbd))
+    refuse(protocol_.look_first_line, "look_first (the still frame of each object; set look_first: false)", "look",
+           SensorKind::Rgbd);
 }
 
 Session::~Session() = default;
@@ -132,7 +161,7 @@ bool Session::next(RecordedInteraction& out) {
         attempt_ = 0;
       }
     }
-    progress_.sim_seconds = world_->time();
+    progress_.sim_seconds = binding_->simulated_seconds();
   }
   out = std::move(ready_.front());
   ready_.pop_front();
@@ -142,8 +171,8 @@ bool Session::next(RecordedInteraction& out) {
 bool Session::run_trial(const TrialRef& t) {
   const auto& object = objects_[t.object].spec;
   trial_seed_ = mix(mix(mix(mix(options_.seed, t.object), t.block), t.trial), attempt_);
-  experimenter_->reset(object, blocks_[t.block], trial_seed_);
-  robot_->set_cameras_active(false);
+  binding_->reset_trial(object, blocks_[t.block], trial_seed_);
+  binding_->set_cameras_active(false);
   discard_buffers();
   if (protocol_.look_first && !looked_[t.object]) {
     // A still frame of the object on the table, the arm at its ready pose, for visual models.
@@ -161,10 +190,10 @@ bool Session::run_trial(const TrialRef& t) {
     bool grasp_ok = true;
     run_step(step, t, trial_seed_, grasp_ok, whole ? trial_cameras : false);
     if (!grasp_ok) return false;
-    if (protocol_.replace_block && experimenter_->block_off_table()) experimenter_->replace_block();
+    if (protocol_.replace_block) binding_->replace_block_if_off_table();
   }
   if (whole) pending_.push_back(collect(trial_step, t, start));
-  robot_->set_cameras_active(false);
+  binding_->set_cameras_active(false);
   return true;
 }
 
@@ -172,7 +201,7 @@ void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_
                        bool whole_trial_cameras) {
   const auto& object = objects_[t.object].spec;
   const bool cameras = step.records(SensorKind::Rgbd) || step.records(SensorKind::Camera);
-  robot_->set_cameras_active(cameras || whole_trial_cameras);
+  binding_->set_cameras_active(cameras || whole_trial_cameras);
   // A recorded step starts from empty buffers; in a whole-trial recording they keep filling.
   if (!step.record.empty()) discard_buffers();
   const std::int64_t start = robot_->now_ns();
@@ -215,7 +244,7 @@ RecordedInteraction Session::collect(const ProtocolStep& step, const TrialRef& t
   r.trial = t.block * std::int64_t(protocol_.trials) + t.trial;
   r.attempt = attempt_;
   r.seed = trial_seed_;
-  r.grasp_assist_engaged = experimenter_->grasp_assist_engaged_this_trial();
+  r.grasp_assist_engaged = binding_->grasp_assist_engaged_this_trial();
   r.start_ns = start_ns;
   r.end_ns = robot_->now_ns();
   if (step.records(SensorKind::Rgbd) && robot_->rgbd()) r.rgbd = robot_->rgbd()->drain();
@@ -237,8 +266,14 @@ RecordedInteraction Session::collect(const ProtocolStep& step, const TrialRef& t
   r.colours["object"] = colour_of(lo.spec.base_name, lo.spec.rgb);
   if (protocol_.colours.count("hand")) r.colours["hand"] = protocol_.colours.at("hand");
   r.truth.label = lo.label == sim::Label::Container ? "container" : "non-container";
-  r.truth.block_inside = world_->block_inside(experimenter_->object_id(), experimenter_->block_id());
-  r.truth.block_off_table = experimenter_->block_off_table();
+  if (const auto truth = binding_->truth()) {
+    r.truth.block_inside = truth->block_inside;
+    r.truth.block_off_table = truth->block_off_table;
+    r.truth.object_pose = truth->object_pose;
+    r.truth.block_position = truth->block_position;
+  } else {
+    r.truth.known = false;
+  }
   return r;
 }
 

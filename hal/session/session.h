@@ -17,6 +17,12 @@
 // Determinism: the trial seed is SplitMix64 of (session seed, object, block, trial, attempt);
 // everything is simulated time; same protocol and seed give the same interactions, bit for bit.
 // Cameras render only while a behaviour records rgbd or camera. Not thread-safe.
+//
+// Bindings (SessionOptions::binding, hal/session/session_binding.h): "sim" (default),
+// "wam:emulated" (the WAM driver over the emulated CAN bus, the world's arm its joints, cameras
+// and microphone from the simulation's rig) and "wam:IF" (a real WAM on SocketCAN IF: no world,
+// no ground truth, trials set up by the operator). A protocol that records a sensor the binding
+// lacks is refused when the session starts, naming the step and the sensor.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +34,7 @@
 
 #include "hal/interfaces/sensors.h"
 #include "hal/session/protocol.h"
+#include "hal/session/session_binding.h"
 #include "sim/objects/object_spec.h"
 #include "sim/world/experimenter.h"
 #include "sim/world/world.h"
@@ -35,19 +42,23 @@
 
 namespace grounded::hal {
 
-class SimRobot;
-
 struct SessionOptions {
   std::uint64_t seed = 1;
   int trials = -1;                 // >= 0 overrides Protocol::trials
   bool sensor_noise = true;        // depth/pixel noise and room noise
   sim::WorldConfig world;          // base physics settings; seed and grasp_assist are the session's
+  std::string binding = "sim";     // "sim", "wam:emulated", "wam:IF" (make_session_binding)
+  OperatorPrompt operator_prompt;  // wam:IF: how the operator is asked to set a trial up
+  wam::VirtualCanBus::Monitor wam_bus_monitor;  // wam:emulated: sees every frame on the bus (tests)
 };
 
 struct InteractionTruth {           // evaluation only: never given to a learning node
   std::string label;               // "container" / "non-container"
+  bool known = true;               // false where the binding has no ground truth (a real robot)
   bool block_inside = false;       // at the end of the behaviour
   bool block_off_table = false;
+  Eigen::Isometry3d object_pose = Eigen::Isometry3d::Identity();  // at the end of the behaviour
+  Eigen::Vector3d block_position = Eigen::Vector3d::Zero();
 };
 
 struct RecordedInteraction {
@@ -73,8 +84,11 @@ struct SessionProgress {
 
 class Session {
  public:
-  // Throws std::invalid_argument for an unknown object, block or behaviour parameter.
+  // Throws std::invalid_argument for an unknown object, block, behaviour parameter or binding, or
+  // a sensor recorded that the binding lacks; what make_session_binding throws.
   Session(Protocol protocol, SessionOptions options = {});
+  // On a binding made by the caller (options.binding and the settings it takes are then unused).
+  Session(Protocol protocol, SessionOptions options, std::unique_ptr<SessionBinding> binding);
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
@@ -87,6 +101,7 @@ class Session {
   const std::vector<sim::LabelledObject>& objects() const { return objects_; }
   // A colour frame of the empty table before anything was placed (a background for cropping).
   const RgbdSample& background() const { return background_; }
+  SessionBinding& binding() { return *binding_; }
 
  private:
   struct TrialRef { int object = 0, block = 0; std::int64_t trial = 0; };
@@ -94,6 +109,8 @@ class Session {
   void run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_t seed, bool& grasp_ok, bool whole_trial_cameras);
   RecordedInteraction collect(const ProtocolStep& step, const TrialRef& t, std::int64_t start_ns);
   void discard_buffers();
+  void start(std::unique_ptr<SessionBinding> binding);
+  void check_sensors() const;
 
   // The experimenter's marks: where they put the object and the block, which is all the
   // behaviours may know of where things are (never the world's poses).
@@ -108,9 +125,8 @@ class Session {
   std::vector<TrialRef> schedule_;
   std::size_t next_trial_ = 0;
   std::vector<bool> looked_;
-  std::unique_ptr<sim::World> world_;
-  std::unique_ptr<sim::Experimenter> experimenter_;
-  std::unique_ptr<SimRobot> robot_;
+  std::unique_ptr<SessionBinding> binding_;
+  Robot* robot_ = nullptr;  // binding_'s
   std::deque<RecordedInteraction> ready_;
   std::vector<RecordedInteraction> pending_;  // the current attempt's interactions
   RgbdSample background_;

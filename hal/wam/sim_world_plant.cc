@@ -29,7 +29,12 @@ void SimWorldPlant::step(const Vector7d& tau, bool braked, double dt) {
   pending_s_ += dt;
   const double h = world_.config().dt;
   while (pending_s_ >= h - 1e-12) {
-    world_.step();
+    if (step_world_) {
+      step_world_();
+    } else {
+      world_.step();
+      world_.robot().drain_proprioception();  // the sim servo's samples: not the WAM's (unbounded otherwise)
+    }
     pending_s_ -= h;
   }
 }

@@ -53,6 +53,9 @@ class WamRobot : public Robot {
   bool wait_for_activation(double timeout_s);
   // Keeps `owned` alive as long as the robot (make_wam_robot's bus and emulator).
   void keep_alive(std::shared_ptr<void> owned) { owned_ = std::move(owned); }
+  // Runs driver cycles for exactly `ns` of bus time (what wait() does, without its rounding
+  // through seconds): for a composite robot that keeps its own clock (EmulatedWamRobot).
+  void run_for_ns(std::int64_t ns) { advance_ns(ns); }
 
  protected:
   void advance_ns(std::int64_t ns) override;
