@@ -23,11 +23,15 @@ class ObjectCropNode : public Node {
                         "frame of the stream is the background")
         .output("crop", "Matrix", "one row of size^2 depth values (metres, row-major), row named <object>/<trial>")
         .output("depth_crop", "DepthImage", "the same crop as a size x size depth image")
+        .output("colour_crop", "Image",
+                "the colour frame under the box, 'margin' px wider on each side (clipped to the frame), at full "
+                "resolution: a thumbnail of the object for the figures (io.WriteImage)")
         .param_int("threshold", 30, "per-channel colour difference (0..255) counted as foreground", 0, 255)
         .param_int("min_area", 50, "smallest foreground blob (px)", 1)
         .param_int("size", 30, "output side in pixels", 1, 1024)
         .param_enum("emit", {"every", "first"}, "every",
-                    "every: a crop for every frame with a foreground; first: only the first per interaction");
+                    "every: a crop for every frame with a foreground; first: only the first per interaction")
+        .param_int("margin", 8, "colour_crop only: pixels added around the box on each side", 0, 10000);
   }
 
   Status open(Context& ctx) override {
@@ -68,6 +72,13 @@ class ObjectCropNode : public Node {
       row.rows = {data::item_name(*split_.meta(), count_++)};
       ctx.emit("crop", std::move(row));
       if (ctx.output_wired("depth_crop")) ctx.emit("depth_crop", data::DepthImage{crop->depth});
+      if (ctx.output_wired("colour_crop")) {
+        const int margin = ctx.param<int>("margin");
+        const cv::Rect wide(crop->box.x - margin, crop->box.y - margin, crop->box.width + 2 * margin,
+                            crop->box.height + 2 * margin);
+        // clone: the crop is kept (written later) while the frame it came from can go
+        ctx.emit("colour_crop", data::Image{bgr(wide & cv::Rect(0, 0, bgr.cols, bgr.rows)).clone()});
+      }
       return {};
     });
   }
