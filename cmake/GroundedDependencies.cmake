@@ -9,6 +9,10 @@ find_package(ZLIB REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3 fftw3f)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+# Orocos KDL (liborocos-kdl-dev): the HAL's inverse kinematics. Debian ships both a CMake config
+# (orocos_kdl_LIBRARIES is a bare library name there, no imported target) and pkg-config files;
+# pkg-config gives an imported target like the other C libraries above.
+pkg_check_modules(OROCOS_KDL REQUIRED IMPORTED_TARGET orocos-kdl>=1.4)
 
 # Debian splits OpenCV into per-module -dev packages; only libopencv-dev (which
 # pulls in every module and GUI toolkit) ships OpenCVConfig.cmake. We depend on

@@ -1,7 +1,18 @@
 # grounded::hal — the robot interfaces, the `sim` binding and the behaviours (issue 6).
 # Plain library: no engine headers (node adapters come later).
+#
+# grounded::kinematics — forward/inverse kinematics on Orocos KDL (hal/kinematics), its own
+# library so that tests and benchmarks of the IK need neither the bindings nor the behaviours.
+file(GLOB kinematics_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/*.cc)
+add_library(grounded_kinematics STATIC ${kinematics_sources})
+add_library(grounded::kinematics ALIAS grounded_kinematics)
+target_include_directories(grounded_kinematics PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+# grounded_sim for the WAM's DH table (sim::WamModel) and the counter-based generator.
+target_link_libraries(grounded_kinematics PUBLIC grounded_sim Eigen3::Eigen PRIVATE PkgConfig::OROCOS_KDL)
+
 file(GLOB_RECURSE hal_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(FILTER hal_sources EXCLUDE REGEX "/hal/kinematics/")
 add_library(grounded_hal STATIC ${hal_sources})
 add_library(grounded::hal ALIAS grounded_hal)
 target_include_directories(grounded_hal PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(grounded_hal PUBLIC grounded_sim Eigen3::Eigen)
+target_link_libraries(grounded_hal PUBLIC grounded_sim grounded_kinematics Eigen3::Eigen)
