@@ -66,7 +66,7 @@ nodes:
       image: {stream: rgb, where: {behaviour: look}}
       depth: {stream: depth, where: {behaviour: look}}
       background: background
-    outputs: {crop: views}
+    outputs: {crop: views, colour_crop: thumbnails}
   - id: novel_session
     type: hal.Session
     params: {protocol: ch4_novel}
@@ -91,3 +91,6 @@ nodes:
     inputs: {in: [outcome_classes, categories, misclassified, novel, novel.misclassified, scores, session, interactions]}
   - {id: write_features, type: io.WriteCsv, params: {path: co_movement.csv}, inputs: {in: features}}
   - {id: write_history, type: io.WriteCsv, params: {path: outcome_counts.csv}, inputs: {in: history}}
+  # for the figures (scripts/figures): the categories and one colour thumbnail per object
+  - {id: write_categories, type: io.WriteCsv, params: {path: categories.csv}, inputs: {in: categories}}
+  - {id: write_thumbnails, type: io.WriteImage, params: {path: "thumbnails/{object}.png", once_per: object}, inputs: {in: thumbnails}}

@@ -61,7 +61,7 @@ nodes:
       image: {stream: rgb, where: {behaviour: look}}
       depth: {stream: depth, where: {behaviour: look}}
       background: background
-    outputs: {crop: views}
+    outputs: {crop: views, colour_crop: thumbnails}
   - id: novel_session
     type: hal.Session
     params: {protocol: ch5_novel}
@@ -89,3 +89,11 @@ nodes:
   - id: summary
     type: eval.Summary
     inputs: {in: ["combinations.*", "unified.*", "concatenated.*", novel, novel.misclassified, session, interactions]}
+
+  # --- for the figures (scripts/figures): each categorisation, the unified one, a thumbnail per object
+  - foreach: {behaviour: "${behaviours}", modality: [audio, vision]}
+    nodes:
+      - {id: "write_clusters_${behaviour}_${modality}", type: io.WriteCsv,
+         params: {path: "categorisations/${behaviour}_${modality}.csv"}, inputs: {in: "combinations.${behaviour}/${modality}.clusters"}}
+  - {id: write_unified, type: io.WriteCsv, params: {path: unified_categories.csv}, inputs: {in: unified.k}}
+  - {id: write_thumbnails, type: io.WriteImage, params: {path: "thumbnails/{object}.png", once_per: object}, inputs: {in: thumbnails}}

@@ -65,3 +65,6 @@ nodes:
     type: eval.Summary
     inputs: {in: [categories, misclassified, scores, outcome_classes, session, interactions]}
   - {id: write_occurrence, type: io.WriteCsv, params: {path: occurrence.csv}, inputs: {in: occurrence}}
+  # for the figures (scripts/figures): the edge count of every window of every trial (Fig. 6.6), the categories (Fig. 6.7)
+  - {id: write_edge_counts, type: io.AppendCsv, params: {path: dependency_edges.csv}, inputs: {in: edge_counts}}
+  - {id: write_categories, type: io.WriteCsv, params: {path: categories.csv}, inputs: {in: categories}}
