@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hal/kinematics/wam_kinematics.h"
 #include "sim/robot/robot.h"
 #include "sim/robot/wam_model.h"
 
@@ -12,11 +13,23 @@ namespace {
 std::int64_t to_ns(double seconds) { return std::llround(seconds * 1e9); }
 constexpr double kIkPositionTolerance = 0.005;     // m: "reached" for the HAL's reachability test
 constexpr double kIkOrientationTolerance = 0.05;   // rad
+
+// The arm's IK: the WAM's chain to the grasp point, the HAL's joint limits. The grasp point in
+// frame 7 comes from the arm's own forward kinematics, so it is the point grasp_pose() reports.
+kinematics::ChainKinematics arm_kinematics(const sim::Arm& arm, const JointLimits& limits) {
+  const Eigen::Isometry3d base_from_7 = sim::WamModel::forward(arm.joint_positions())[7];
+  const Eigen::Isometry3d frame7_from_tool = base_from_7.inverse() * arm.world_from_base().inverse() * arm.grasp_pose();
+  kinematics::IkOptions o;
+  o.accept_position = kIkPositionTolerance;
+  o.accept_orientation = kIkOrientationTolerance;
+  return kinematics::wam_kinematics(frame7_from_tool, limits.lower, limits.upper, o);
+}
 }  // namespace
 
 class SimRobot::SimArm : public Arm {
  public:
-  SimArm(sim::Arm& arm, const sim::World& world) : Arm(wam_limits()), arm_(arm), world_(world) {}
+  SimArm(sim::Arm& arm, const sim::World& world)
+      : Arm(wam_limits()), arm_(arm), world_(world), kinematics_(arm_kinematics(arm, limits())) {}
 
   JointState joint_state() const override {
     return JointState{to_ns(world_.time()), arm_.joint_positions(), arm_.joint_velocities(), arm_.joint_torques()};
@@ -26,13 +39,10 @@ class SimRobot::SimArm : public Arm {
 
  protected:
   std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target) const override {
-    // The tool (grasp point) in frame 7, from the arm's own forward kinematics.
-    const sim::Vector7d q = arm_.joint_positions();
-    const Eigen::Isometry3d base_from_7 = sim::WamModel::forward(q)[7];
-    const Eigen::Isometry3d frame7_from_tool = base_from_7.inverse() * arm_.world_from_base().inverse() * arm_.grasp_pose();
-    const sim::IkResult r = sim::solve_ik(arm_.joint_targets(), arm_.world_from_base().inverse() * target, frame7_from_tool);
-    if (r.position_error > kIkPositionTolerance || r.orientation_error > kIkOrientationTolerance) return std::nullopt;
-    return Eigen::VectorXd(r.q);
+    // Seeded by the joint targets (where the arm is going), as the sim's own Cartesian moves are.
+    const kinematics::IkSolution s = kinematics_.inverse(arm_.world_from_base().inverse() * target, arm_.joint_targets());
+    if (!s.reached) return std::nullopt;
+    return s.q;
   }
   void do_move_joints(const Eigen::VectorXd& q, double max_speed) override {
     arm_.set_max_speed(max_speed);
@@ -48,6 +58,7 @@ class SimRobot::SimArm : public Arm {
  private:
   sim::Arm& arm_;
   const sim::World& world_;
+  kinematics::ChainKinematics kinematics_;
 };
 
 class SimRobot::SimHand : public Hand {

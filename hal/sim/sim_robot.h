@@ -11,8 +11,11 @@
 //
 // Departures: the sim's fingers close with a fixed torque (1 N*m inner), so Hand::grasp checks the
 // force limit but cannot lower the grip; the sim has no torque mode (command_torques throws
-// std::logic_error after the HAL's check); IK is the sim's damped least squares (sim::solve_ik), a
-// target is unreachable when it does not converge within 5 mm and 0.05 rad.
+// std::logic_error after the HAL's check); IK is hal::kinematics (Orocos KDL) within the HAL's
+// joint limits, seeded by the arm's joint targets; a target is unreachable when no in-limit
+// solution gets within 5 mm and 0.05 rad. Straight-line moves follow the sim's own path (its
+// damped least squares each control tick, sim::Arm::move_grasp_linear); their end is checked by
+// the HAL's IK first.
 #pragma once
 #include <array>
 #include <cstddef>

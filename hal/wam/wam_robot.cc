@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hal/kinematics/wam_kinematics.h"
 #include "hal/wam/puck_emulator.h"
 #include "hal/wam/sim_world_plant.h"
 #include "hal/wam/socket_can_bus.h"
@@ -17,7 +18,8 @@ constexpr double kIkOrientationTolerance = 0.05;  // rad
 
 class WamRobot::WamArm : public Arm {
  public:
-  WamArm(WamRobot& robot) : Arm(robot.config_.driver.limits), robot_(robot) {}
+  WamArm(WamRobot& robot)
+      : Arm(robot.config_.driver.limits), robot_(robot), kinematics_(arm_kinematics(robot.config_, limits())) {}
 
   JointState joint_state() const override {
     const WamDriver& d = robot_.driver_;
@@ -43,9 +45,10 @@ class WamRobot::WamArm : public Arm {
 
  protected:
   std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target) const override {
-    const sim::IkResult r = sim::solve_ik(robot_.driver_.target(), base_target(target), tool());
-    if (r.position_error > kIkPositionTolerance || r.orientation_error > kIkOrientationTolerance) return std::nullopt;
-    return Eigen::VectorXd(r.q);
+    // Seeded by the driver's joint target (where the arm is going), within the driver's limits.
+    const kinematics::IkSolution s = kinematics_.inverse(base_target(target), robot_.driver_.target());
+    if (!s.reached) return std::nullopt;
+    return s.q;
   }
   void do_move_joints(const Eigen::VectorXd& q, double max_speed) override {
     linear_ = false;
@@ -71,7 +74,16 @@ class WamRobot::WamArm : public Arm {
   Eigen::Isometry3d pose_of(const Vector7d& q) const {
     return robot_.config_.world_from_base * sim::WamModel::forward(q)[7] * tool();
   }
+  // The WAM's chain to the grasp point within the driver's (possibly narrowed) limits.
+  static kinematics::ChainKinematics arm_kinematics(const WamRobotConfig& c, const JointLimits& limits) {
+    kinematics::IkOptions o;
+    o.accept_position = kIkPositionTolerance;
+    o.accept_orientation = kIkOrientationTolerance;
+    return kinematics::wam_kinematics(Eigen::Isometry3d(Eigen::Translation3d(0, 0, c.grasp_offset_m)), limits.lower,
+                                      limits.upper, o);
+  }
   WamRobot& robot_;
+  kinematics::ChainKinematics kinematics_;
   bool linear_ = false;
   Eigen::Isometry3d from_, to_;
   double linear_duration_ = 1;

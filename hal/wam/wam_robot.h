@@ -4,11 +4,13 @@
 //
 // Arm: joint state from the driver's 500 Hz cycle (tau = the commanded joint torques: the WAM
 // has no joint torque sensors); grasp pose by forward kinematics (sim::WamModel) of the measured
-// joints, the grasp point 0.12 m out of the palm; IK = sim::solve_ik as the sim binding uses it
-// (unreachable: not within 5 mm / 0.05 rad); straight-line moves re-solve the IK every cycle
-// along a smoothstep path, as the sim does. Hand: the driver's hand commands; joint_positions in
-// the sim's order (HandState). Proprioception: one sample per cycle. No cameras or microphone
-// (nullptr): the WAM's own bus carries none.
+// joints, the grasp point 0.12 m out of the palm; IK = hal::kinematics (Orocos KDL) within the
+// driver's limits, seeded by the driver's joint target, as the sim binding (unreachable: no
+// in-limit solution within 5 mm / 0.05 rad); straight-line moves re-solve sim::solve_ik every
+// cycle along a smoothstep path, as the sim does, their end checked by the HAL's IK first.
+// Hand: the driver's hand commands; joint_positions in the sim's order (HandState).
+// Proprioception: one sample per cycle. No cameras or microphone (nullptr): the WAM's own bus
+// carries none.
 //
 // Clock: now_ns() = bus clock - the time start-up finished. wait() runs driver cycles; a driver
 // fault surfaces as WamFault from wait() (and every later command), the arm already commanded
