@@ -250,6 +250,26 @@ ConsensusResult consensus(const std::vector<std::vector<int>>& labelings, const 
   return r;
 }
 
+std::vector<std::size_t> splitting_labelings(const std::vector<std::vector<int>>& labelings) {
+  std::vector<std::size_t> out;
+  for (std::size_t q = 0; q < labelings.size(); ++q) {
+    int first = -1;
+    for (int c : labelings[q]) {
+      if (c < 0) continue;
+      if (first < 0) {
+        first = c;
+      } else if (c != first) {
+        out.push_back(q);
+        break;
+      }
+    }
+  }
+  if (out.empty()) {
+    for (std::size_t q = 0; q < labelings.size(); ++q) out.push_back(q);
+  }
+  return out;
+}
+
 std::vector<std::vector<int>> labelings_from_matrix(const Eigen::MatrixXd& m) {
   std::vector<std::vector<int>> out(static_cast<std::size_t>(m.cols()),
                                     std::vector<int>(static_cast<std::size_t>(m.rows()), -1));

@@ -90,6 +90,12 @@ std::vector<int> consensus_candidate(const std::vector<std::vector<int>>& labeli
 double average_nmi(const std::vector<int>& labels, const std::vector<std::vector<int>>& labelings,
                    bool weight_by_labelled = false);
 
+// Indices of the labellings that put the items they label into at least two
+// clusters; all of them when none does. A one-cluster labelling constrains no
+// split, and with NMI(constant, constant) = 1 it rewards a one-cluster
+// consensus (cluster.Consensus's skip_single_cluster).
+std::vector<std::size_t> splitting_labelings(const std::vector<std::vector<int>>& labelings);
+
 // Labellings from an items x labellings matrix, one labelling per column: a NaN
 // (empty CSV cell) or negative cell = missing. Throws std::invalid_argument
 // "labelings: non-integer value 1.5 at row r, column c" for anything else.

@@ -2,7 +2,6 @@
 // nodes/cluster/consensus.h), from a LabelSet or from a user's CSV read with
 // io.ReadCsv (items x labellings, a negative cell = missing).
 #include <map>
-#include <set>
 
 #include "engine/registry.h"
 #include "nodes/cluster/consensus.h"
@@ -47,20 +46,20 @@ class ConsensusNode : public Node {
     if (labelings_.empty()) return {};
     return data::guarded(ctx, "", [&]() -> Status {
       for (auto& l : labelings_) l.resize(items_.size(), -1);  // items first seen in a later labelling
+      std::vector<size_t> keep(labelings_.size());
+      for (size_t q = 0; q < keep.size(); ++q) keep[q] = q;
+      if (ctx.param<bool>("skip_single_cluster")) keep = splitting_labelings(labelings_);
       std::vector<std::vector<int>> used;
       std::vector<std::string> used_names, skipped;
-      for (size_t q = 0; q < labelings_.size(); ++q) {
-        std::set<int> clusters;
-        for (int c : labelings_[q])
-          if (c >= 0) clusters.insert(c);
-        if (ctx.param<bool>("skip_single_cluster") && clusters.size() < 2) {
-          skipped.push_back(names_[q]);
-        } else {
+      for (size_t q = 0, k = 0; q < labelings_.size(); ++q) {
+        if (k < keep.size() && keep[k] == q) {
           used.push_back(labelings_[q]);
           used_names.push_back(names_[q]);
+          ++k;
+        } else {
+          skipped.push_back(names_[q]);
         }
       }
-      if (used.empty()) used = labelings_, used_names = names_, skipped.clear();
       ConsensusOptions options;
       options.k_min = ctx.param<int>("k_min");
       options.k_max = ctx.param<int>("k_max");
