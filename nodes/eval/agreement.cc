@@ -50,4 +50,15 @@ double purity(std::span<const int> truth, std::span<const int> clusters) {
   return correct / c.total;
 }
 
+bool same_partition(std::span<const int> a, std::span<const int> b) {
+  const Contingency c = contingency(a, b, "a", "b");
+  for (Eigen::Index i = 0; i < c.counts.rows(); ++i) {
+    if ((c.counts.row(i).array() > 0).count() > 1) return false;
+  }
+  for (Eigen::Index j = 0; j < c.counts.cols(); ++j) {
+    if ((c.counts.col(j).array() > 0).count() > 1) return false;
+  }
+  return true;
+}
+
 }  // namespace grounded::eval

@@ -25,4 +25,10 @@ struct Misclassified {
 };
 Misclassified misclassified(std::span<const int> truth, std::span<const int> clusters);
 
+// Whether a and b split the items that both label in the same way, whatever
+// their clusters are called: every cluster of one meets exactly one cluster
+// of the other. How the thesis's "matched the unified categorisation" is
+// counted (§5.4.2, §5.6). Throws std::invalid_argument when the lengths differ.
+bool same_partition(std::span<const int> a, std::span<const int> b);
+
 }  // namespace grounded::eval

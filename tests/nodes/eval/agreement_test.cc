@@ -44,5 +44,17 @@ TEST(Agreement, EmptyClusterLabelsDoNotAppear) {
   EXPECT_TRUE(m.items.empty());
 }
 
+TEST(Agreement, SamePartitionIgnoresNamesAndMissingItems) {
+  using V = std::vector<int>;
+  EXPECT_TRUE(same_partition(V{0, 0, 1, 1, 2}, V{5, 5, 3, 3, 9}));
+  EXPECT_FALSE(same_partition(V{0, 0, 1, 1}, V{0, 0, 0, 0})) << "a merge";
+  EXPECT_FALSE(same_partition(V{0, 0, 0, 0}, V{0, 0, 1, 1})) << "a split";
+  EXPECT_FALSE(same_partition(V{0, 1, 0, 1}, V{0, 0, 1, 1}));
+  // Items either side leaves unlabelled do not count: compared on what both label.
+  EXPECT_TRUE(same_partition(V{0, 0, 1, -1}, V{4, 4, 2, 4}));
+  EXPECT_TRUE(same_partition(V{-1, -1}, V{0, 1}));
+  EXPECT_THROW(same_partition(V{0, 1}, V{0}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace grounded::eval
