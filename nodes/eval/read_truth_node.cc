@@ -7,6 +7,7 @@
 
 #include "engine/registry.h"
 #include "nodes/data/table.h"
+#include "nodes/io/input_path_param.h"
 
 namespace grounded::eval {
 namespace {
@@ -82,14 +83,16 @@ data::TruthLabels parse_truth_csv(const std::string& text, const std::string& na
 class ReadTruthNode : public Node {
  public:
   static Contract contract() {
-    return Contract("io.ReadTruth", "Reads human labels (CSV columns item,class) as ground truth for eval.* nodes")
-        .output("truth", "TruthLabels", "the class of each item; readable only by eval.* nodes")
-        .param_string("path", std::nullopt, "CSV file; relative paths are relative to the graph file")
+    Contract c("io.ReadTruth", "Reads human labels (CSV columns item,class) as ground truth for eval.* nodes");
+    c.output("truth", "TruthLabels", "the class of each item; readable only by eval.* nodes")
+        .param_string("path", std::nullopt, "CSV file; relative paths are relative to the graph file (see relative_to)")
         .param_bool("header", true, "the first row holds column names (item,class are looked up by name)");
+    io::add_relative_to_param(c);
+    return c;
   }
 
   Status process(Context& ctx) override {
-    const auto path = ctx.input_path(ctx.param<std::string>("path"));
+    const auto path = io::resolve_input_path(ctx);
     std::ifstream file(path, std::ios::binary);
     if (!file) return node_error(ctx, "cannot open truth file " + path.string());
     std::stringstream text;

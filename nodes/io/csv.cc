@@ -173,6 +173,15 @@ std::string format_csv_labels(const data::Labels& l) {
   return out;
 }
 
+std::string format_csv_truth(const data::TruthLabels& t) {
+  if (t.items.size() != t.classes.size())
+    throw std::invalid_argument("truth: " + std::to_string(t.items.size()) + " items but " +
+                                std::to_string(t.classes.size()) + " classes");
+  std::string out = "item,class\n";
+  for (size_t i = 0; i < t.items.size(); ++i) out += quote(t.items[i]) + "," + quote(t.classes[i]) + "\n";
+  return out;
+}
+
 void write_text_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::invalid_argument(path + ": cannot write file");

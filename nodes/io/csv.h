@@ -17,6 +17,7 @@ data::Table parse_csv_table(const std::string& text, const std::string& name, bo
 // Numbers written with 17 significant digits (round-trips exactly).
 std::string format_csv_table(const data::Table& table);
 std::string format_csv_labels(const data::Labels& labels);  // item,label
+std::string format_csv_truth(const data::TruthLabels& truth);  // item,class (io.ReadTruth reads it)
 void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace grounded::io
