@@ -131,6 +131,8 @@ std::filesystem::path Context::input_path(const std::string& path) const {
   return p.is_absolute() ? p : rt_->shared->graph_dir / p;
 }
 
+const nlohmann::json& Context::hal() const { return rt_->shared->graph->spec.hal; }
+
 std::mt19937_64& Context::rng() { return rt_->rng; }
 uint64_t Context::seed() const { return rt_->seed; }
 

@@ -423,7 +423,11 @@ class Expander {
     else
       diag_.add("missing top-level key 'graph' (the graph's name)", at(root));
     if (const auto d = root["description"]) spec_.description = to_string(d, scope, "description");
-    if (const auto hal = root["hal"]) spec_.hal = to_json(hal, scope);
+    if (const auto hal = root["hal"]) {
+      spec_.hal = to_json(hal, scope);
+      if (!spec_.hal.is_object()) diag_.add("hal: expected a mapping such as {binding: sim}", at(hal));
+    }
+    if (options.hal_binding && spec_.hal.is_object()) spec_.hal["binding"] = *options.hal_binding;
     if (const auto nodes = root["nodes"])
       expand_nodes(nodes, scope, 0);
     else

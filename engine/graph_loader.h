@@ -33,6 +33,9 @@ struct LoadOptions {
   // --set name=value, in command-line order; values are parsed as YAML scalars.
   std::vector<std::pair<std::string, std::string>> overrides;
   std::optional<uint64_t> seed;  // --seed; also sets the graph param `seed` if it has one
+  // `grounded run --hal BINDING`: replaces the `binding` of the graph's `hal:` section (the graph
+  // says what it runs on; the command line may run it elsewhere, e.g. wam:emulated).
+  std::optional<std::string> hal_binding;
 };
 
 GraphSpec load_graph_file(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics);

@@ -218,6 +218,7 @@ RunOutcome run_graph_file(const RunRequest& request) {
                   {"graph_text", graph.spec.text},
                   {"params", graph.spec.params},
                   {"seed", graph.spec.seed},
+                  {"hal", graph.spec.hal},
                   {"git", version_info()["git"]},
                   {"versions", version_info()},
                   {"host", host_name()},

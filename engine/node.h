@@ -112,6 +112,9 @@ class Context {
   std::filesystem::path output_path(const std::string& path) const;
   // Absolute paths as given; relative ones against the graph file's folder.
   std::filesystem::path input_path(const std::string& path) const;
+  // The graph's `hal:` section ({binding: sim, ...}; `grounded run --hal` sets its binding), for
+  // the nodes that drive a robot. An empty object when the graph has none.
+  const nlohmann::json& hal() const;
 
   // --- determinism helpers -------------------------------------------------
   // Seeded from (graph seed, node id), never from time.
