@@ -59,16 +59,19 @@ void Commands::add_to(CLI::App& app) {
       ->delimiter(',');
   run_cmd->add_flag("--quiet", quiet, "no progress on stderr");
   run_cmd->add_option("--hal", hal,
-                      "robot binding, overriding the graph's hal: section: sim (the simulation, default) or "
-                      "replay:LOG (the robot's recorded streams, as `grounded replay LOG`)");
+                      "robot binding, overriding the graph's hal: section: sim (the simulation), wam:emulated (the "
+                      "WAM driver over an emulated CAN bus, the simulation's arm and sensors), wam:IF (a real WAM "
+                      "on SocketCAN interface IF, e.g. wam:can0) or replay:LOG (the robot's recorded streams, as "
+                      "`grounded replay LOG`)");
   run_cmd->callback([this] {
-    if (hal.rfind("replay:", 0) == 0) {
+    if (hal.rfind("replay:", 0) == 0 && hal.size() > 7) {
       log = hal.substr(7);
       run(true);
-    } else if (hal.empty() || hal == "sim") {
+    } else if (hal.empty() || hal == "sim" || (hal.rfind("wam:", 0) == 0 && hal.size() > 4)) {
       run(false);
     } else {
-      std::cerr << "grounded run: --hal " << hal << ": unknown binding (sim, replay:LOG)\n";
+      std::cerr << "grounded run: --hal " << hal
+                << ": unknown binding (valid: sim, wam:emulated, wam:<CAN interface> e.g. wam:can0, replay:LOG)\n";
       exit_code = 2;
     }
   });
@@ -142,6 +145,7 @@ void Commands::run(bool replay) {
   if (!record.empty()) req.record_path = record;
   req.record_streams = record_streams;
   if (replay) req.replay_path = log;
+  else if (!hal.empty()) req.load.hal_binding = hal;  // the session nodes read it (Context::hal)
   req.progress = !quiet && isatty(STDERR_FILENO) && !std::getenv("CI");
   req.command_line = command_line;
   req.interrupt = &g_interrupt;

@@ -1,10 +1,15 @@
 // hal.Session: runs a trial protocol on the robot and emits what its sensors recorded, one
 // behaviour (interaction) at a time, every packet tagged with the interaction's metadata.
-// The binding is the graph's `hal:` choice; today the `sim` binding (hal/session/session.h).
-// On replay (`grounded replay LOG` / `--hal replay:LOG`) the log stands in for this node.
+// The binding is the graph's `hal: {binding: ...}` (default sim), which `grounded run --hal`
+// overrides: sim, wam:emulated, wam:IF (hal/session/session_binding.h). On replay (`grounded
+// replay LOG` / `--hal replay:LOG`) the log stands in for this node.
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
+#include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "engine/registry.h"
 #include "hal/session/session.h"
@@ -41,14 +46,35 @@ data::Table proprio_table(const std::vector<hal::ProprioSample>& samples) {
   return t;
 }
 
+// The graph's binding: hal.binding, "sim" when the graph names none.
+std::string binding_of(const Context& ctx) {
+  const nlohmann::json& hal = ctx.hal();
+  if (!hal.is_object() || !hal.contains("binding")) return "sim";
+  if (!hal["binding"].is_string())
+    throw std::invalid_argument("hal.binding: expected a string, one of " + hal::valid_session_bindings());
+  return hal["binding"].get<std::string>();
+}
+
+// A real robot's trials are set up by its operator, asked on the terminal (nothing when stdin is
+// not one: the binding then refuses to set a trial up, saying so).
+hal::OperatorPrompt terminal_prompt() {
+  if (!isatty(STDIN_FILENO)) return {};
+  return [](const std::string& instruction) {
+    std::fprintf(stderr, "[operator] %s (Enter: done, q: stop the session) ", instruction.c_str());
+    std::string answer;
+    if (!std::getline(std::cin, answer) || answer == "q") throw std::runtime_error("the operator stopped the session");
+  };
+}
+
 }  // namespace
 
 class SessionNode : public Node {
  public:
   static Contract contract() {
     return Contract("hal.Session",
-                    "Runs a trial protocol on the robot (sim binding) and emits every recorded sensor stream, per "
-                    "interaction, with metadata object/trial/behaviour/block/modality")
+                    "Runs a trial protocol on the robot of the graph's hal binding (sim, wam:emulated, wam:IF; "
+                    "--hal overrides) and emits every recorded sensor stream, per interaction, with metadata "
+                    "object/trial/behaviour/block/modality")
         .output("rgb", "Image", "ZCam colour frames 640x480 (20 fps) of recorded behaviours, at their sensor time")
         .output("depth", "DepthImage", "ZCam depth frames 320x240, same timestamps as rgb")
         .output("camera", "Image", "left head camera frames 640x480 (15 fps) of behaviours recording 'camera'")
@@ -62,7 +88,8 @@ class SessionNode : public Node {
         .output("truth", "TruthLabels", "at the end: each object's class from the object set (evaluation only)")
         .output("interaction_truth", "TruthLabels",
                 "at the end: per interaction <object>/<trial>/<behaviour>, block_inside, block_outside or "
-                "block_off_table at its end, from the simulation's ground truth (evaluation only)")
+                "block_off_table at its end, from the simulation's ground truth (evaluation only; unknown on "
+                "a real robot)")
         .output("report", "Matrix", "at the end: one row trials, skipped_trials, failed_attempts, objects, simulated_s")
         .param_string("protocol", std::nullopt,
                       "a shipped protocol (ch4, ch5, ch5_novel, ...: graphs/protocols/<name>.yaml) or a protocol file")
@@ -90,6 +117,8 @@ class SessionNode : public Node {
       o.seed = data::seed_param(ctx);
       o.trials = int(ctx.param<int64_t>("trials"));
       o.sensor_noise = ctx.param<bool>("noise");
+      o.binding = binding_of(ctx);
+      if (o.binding.rfind("wam:", 0) == 0 && o.binding != "wam:emulated") o.operator_prompt = terminal_prompt();
       session_ = std::make_unique<hal::Session>(std::move(p), o);
       started_ = std::chrono::steady_clock::now();
       return {};
@@ -154,8 +183,10 @@ class SessionNode : public Node {
     ctx.emit_at("interaction", std::move(marker), r.end_ns + 1, base.object.empty() ? nullptr : with(""));
     // Ground truth of the interaction, kept apart for evaluation (a TruthLabels stream at the end).
     truth_items_.push_back(data::item_name(base, 0) + "/" + r.behaviour);
-    truth_classes_.push_back(r.truth.block_off_table ? "block_off_table"
-                                                     : r.truth.block_inside ? "block_inside" : "block_outside");
+    truth_classes_.push_back(!r.truth.known           ? "unknown"
+                             : r.truth.block_off_table ? "block_off_table"
+                             : r.truth.block_inside    ? "block_inside"
+                                                       : "block_outside");
   }
 
   // Everything the session reports travels on streams (not in this node's result), so that a
