@@ -86,6 +86,17 @@ nodes:
     inputs: {predicted: novel_predicted, truth: novel_truth, categories: unified.k, train_truth: truth}
     outputs: {scores: novel, misclassified: novel.misclassified}
 
+  # --- saved for the follow-up graphs (ch5_experience, ch5_robustness: --set data=THIS_RUN) --
+  # beside each combination's similarity matrix and occurrence table (parts/ch5_categorise.yaml)
+  - id: save_truth
+    type: eval.WriteTruth
+    params: {path: data/truth.csv}
+    inputs: {truth: truth}
+  - id: save_unified
+    type: io.WriteCsv
+    params: {path: data/unified.csv}
+    inputs: {in: unified.k}
+
   - id: summary
     type: eval.Summary
     inputs: {in: ["combinations.*", "unified.*", "concatenated.*", novel, novel.misclassified, session, interactions]}

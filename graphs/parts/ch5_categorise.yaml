@@ -37,3 +37,14 @@ nodes:
     inputs: {labels: "combinations.${behaviour}/${modality}.clusters", truth: truth}
     outputs: {scores: "combinations.${behaviour}/${modality}.scores",
               misclassified: "combinations.${behaviour}/${modality}.misclassified"}
+
+  # Saved into the run's data/ folder for the follow-up graphs (ch5_experience, ch5_robustness),
+  # which read them instead of simulating and aligning again.
+  - id: save_similarity_${behaviour}_${modality}
+    type: io.WriteData
+    params: {path: "data/similarity_${behaviour}_${modality}.grlog"}
+    inputs: {in: ["similarity_${behaviour}_${modality}"]}
+  - id: save_occurrence_${behaviour}_${modality}
+    type: io.WriteCsv
+    params: {path: "data/occurrence_${behaviour}_${modality}.csv"}
+    inputs: {in: "occurrence_${behaviour}_${modality}"}

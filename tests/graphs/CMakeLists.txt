@@ -5,3 +5,5 @@ grounded_add_test(test_graphs SOURCES shipped_graphs_test.cc LIBS grounded_engin
 # SIGKILL test).
 grounded_add_test(test_chapters SOURCES chapters_test.cc LIBS grounded_engine grounded_nodes LABELS graph)
 add_dependencies(test_chapters grounded)
+# Chapter 5's follow-up graphs (ch5_experience, ch5_robustness) on the data a tiny ch5_multimodal run saved.
+grounded_add_test(test_ch5_followups SOURCES ch5_followups_test.cc LIBS grounded_engine grounded_nodes LABELS graph)
