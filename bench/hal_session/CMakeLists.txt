@@ -1,0 +1,2 @@
+# Wall time of one chapter-5 trial through hal::Session on the sim and wam:emulated bindings (issue 8).
+grounded_add_bench(bench_hal_session SOURCES hal_session_bench.cc LIBS grounded_hal)
