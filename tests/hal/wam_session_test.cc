@@ -37,7 +37,7 @@ namespace {
 
 constexpr std::uint64_t kSeed = 3;
 constexpr std::int64_t kDurationTolerance = 2'000'000;  // ns: one driver cycle
-constexpr double kHeldObjectTolerance = 0.03;           // m (measured: at most 1.9 cm, after the shake)
+constexpr double kHeldObjectTolerance = 0.03;           // m (measured: 1.7 cm after the shake, 0.3 cm before)
 
 std::string error_of(const std::function<void()>& f) {
   try {
