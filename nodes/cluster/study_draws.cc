@@ -35,30 +35,53 @@ std::map<int, std::vector<int>> objects_by_group(const std::vector<int>& group_o
   return out;
 }
 
+std::map<int, int> interactions_per_object(const CombinationData& d) {
+  std::map<int, int> count;
+  for (int o : d.object_of) ++count[o];
+  return count;
+}
+
 }  // namespace
 
 int fewest_per_object(const std::vector<CombinationData>& data) {
   int fewest = std::numeric_limits<int>::max();
   bool any = false;
-  for (const auto& d : data) {
-    std::map<int, int> count;
-    for (int o : d.object_of) ++count[o];
-    for (const auto& [o, n] : count) fewest = std::min(fewest, n), any = true;
-  }
+  for (const auto& d : data)
+    for (const auto& [o, n] : interactions_per_object(d)) fewest = std::min(fewest, n), any = true;
   return any ? fewest : 0;
+}
+
+int most_per_object(const std::vector<CombinationData>& data) {
+  int most = 0;
+  for (const auto& d : data)
+    for (const auto& [o, n] : interactions_per_object(d)) most = std::max(most, n);
+  return most;
 }
 
 RunSubsets experience_runs(const std::vector<CombinationData>& data, int per_object, int repeats, std::uint64_t seed) {
   require_repeats(repeats);
+  if (per_object < 1) throw std::invalid_argument("per_object: must be >= 1, got " + std::to_string(per_object));
   RunSubsets runs(static_cast<std::size_t>(repeats));
   for (const auto& d : data) {
-    std::vector<std::vector<int>> draws;
-    try {
-      draws = experience_subsamples(d.object_of, per_object, repeats, seed);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(d.name + ": " + e.what());
+    // The objects that can give N are drawn from; the others keep every interaction.
+    const auto count = interactions_per_object(d);
+    std::vector<int> drawn_from, drawn_object, always;
+    for (std::size_t i = 0; i < d.object_of.size(); ++i) {
+      if (count.at(d.object_of[i]) >= per_object) {
+        drawn_from.push_back(static_cast<int>(i));
+        drawn_object.push_back(d.object_of[i]);
+      } else {
+        always.push_back(static_cast<int>(i));
+      }
     }
-    for (int r = 0; r < repeats; ++r) runs[static_cast<std::size_t>(r)].push_back(std::move(draws[r]));
+    std::vector<std::vector<int>> draws(static_cast<std::size_t>(repeats));
+    if (!drawn_from.empty()) draws = experience_subsamples(drawn_object, per_object, repeats, seed);
+    for (int r = 0; r < repeats; ++r) {
+      std::vector<int> run = always;
+      for (int j : draws[static_cast<std::size_t>(r)]) run.push_back(drawn_from[static_cast<std::size_t>(j)]);
+      std::sort(run.begin(), run.end());
+      runs[static_cast<std::size_t>(r)].push_back(std::move(run));
+    }
   }
   return runs;
 }

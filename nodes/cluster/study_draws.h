@@ -25,12 +25,14 @@ namespace grounded::cluster {
 
 using RunSubsets = std::vector<std::vector<std::vector<int>>>;  // [run][combination] -> interactions
 
-// The fewest interactions any object has in any combination (objects a
-// combination lacks altogether are not counted); 0 for no data.
+// The fewest / most interactions any object has in any combination (objects
+// a combination lacks altogether are not counted); 0 for no data.
 int fewest_per_object(const std::vector<CombinationData>& data);
+int most_per_object(const std::vector<CombinationData>& data);
 
-// R runs of N interactions per object. Throws std::invalid_argument (from
-// experience_subsamples) when an object has fewer than N.
+// R runs of N interactions per object; an object with fewer than N (a trial
+// the session skipped) takes part with all of its interactions. Throws
+// std::invalid_argument for N < 1 or repeats < 1.
 RunSubsets experience_runs(const std::vector<CombinationData>& data, int per_object, int repeats, std::uint64_t seed);
 
 // R runs over every interaction, each in a shuffled order.

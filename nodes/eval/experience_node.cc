@@ -1,6 +1,6 @@
 // eval.Experience: Griffith (2011) §5.6 on the data sets of a chapter-5 run —
 // how the categorisations depend on the amount of experience and on the order
-// of the data. For each N in per_object (capped at what every object has),
+// of the data. For each N in per_object (capped at what the objects have),
 // `repeats` runs draw N interactions of each object at random and rerun the
 // framework on the sub-matrices of the combinations' similarity matrices
 // (nodes/cluster/subset_categorisation.h; nothing is aligned again); each
@@ -27,14 +27,14 @@ class ExperienceNode : public study::StudyNode {
                "Experience curves and order dependence of chapter 5's categorisations (Griffith 2011, sec. 5.6)");
     study::add_study_inputs(c);
     c.output("curve", "Matrix",
-                "one row per N: per_object, then '<combination> mean' and '<combination> sd' of the information "
-                "gain, 'unified mean', 'unified sd', 'unified matches_full'")
+             "one row per N: per_object, then '<combination> mean' and '<combination> sd' of the information gain, "
+             "'unified mean', 'unified sd', 'unified matches_full'")
         .output("order", "Matrix",
                 "one row per shuffled order: the information gain of every combination and of 'unified', and "
                 "'unified matches_original' (1 or 0)")
         .param_list("per_object", ParamKind::IntList, nlohmann::json{10, 20, 30, 40, 50, 60, 70, 80, 90, 100},
-                    "N, interactions drawn per object (values above what every object has are dropped; if none "
-                    "is left, that number is used)",
+                    "N, interactions drawn per object (an object with fewer takes part with all it has; values "
+                    "above what any object has are dropped, and if none is left, that number is used)",
                     1, 1e9)
         .param_int("repeats", 100, "random draws per N (thesis: 100)", 1, 1000000)
         .param_int("order_repeats", 100, "shuffled orders of all the data (thesis: 100); 0 = none", 0, 1000000);
@@ -45,26 +45,22 @@ class ExperienceNode : public study::StudyNode {
   ExperienceNode() : StudyNode({"truth", "reference"}) {}
 
  protected:
-  Status run(Context& ctx, const study::Inputs& in) override {
-    const int n = int(in.objects.size());
-    const study::Seeds seeds = study::seeds(ctx);
-    const cluster::StudyOptions options = study::framework_options(ctx, seeds.learning);
-    const auto par = study::parallel(ctx);
+  Status run(Context& ctx, const study::Study& st) override {
+    const study::Inputs& in = st.in;
+    const cluster::StudyRun& full = st.full;  // "the original": all the data in recorded order
     const int repeats = ctx.param<int>("repeats");
-
-    // The framework on all the data, in recorded order: "the original".
-    const cluster::StudyRun full = cluster::run_categorisations(in.data, n, {cluster::all_interactions(in.data)},
-                                                                options, par)[0];
     nlohmann::json result;
-    result["objects"] = n;
+    result["objects"] = st.objects();
     result["combination_names"] = nlohmann::json::array();
     for (const auto& d : in.data) result["combination_names"].push_back(d.name);
-    result["full"] = full_json(full, in);
+    result["full"] = full_json(st);
 
     // Experience curves.
     const std::vector<int> per_object = usable_per_object(ctx.param<std::vector<int>>("per_object"), in.data);
     result["requested_per_object"] = ctx.param<std::vector<int>>("per_object");
     result["per_object"] = per_object;
+    result["interactions_per_object"] = {{"fewest", cluster::fewest_per_object(in.data)},
+                                         {"most", cluster::most_per_object(in.data)}};
     result["repeats"] = repeats;
     data::Table curve;
     curve.columns = {"per_object"};
@@ -75,8 +71,7 @@ class ExperienceNode : public study::StudyNode {
     for (size_t k = 0; k < per_object.size(); ++k) {
       const int nk = per_object[k];
       ctx.note("N = " + std::to_string(nk) + ": " + std::to_string(repeats) + " runs");
-      const auto runs = cluster::run_categorisations(
-          in.data, n, cluster::experience_runs(in.data, nk, repeats, seeds.first_draws), options, par);
+      const auto runs = st.runs(cluster::experience_runs(in.data, nk, repeats, st.seeds.first_draws));
       const Scores s = score_runs(runs, full, in);
       curve.rows.push_back(std::to_string(nk));
       curve.values(Eigen::Index(k), 0) = nk;
@@ -103,8 +98,7 @@ class ExperienceNode : public study::StudyNode {
     result["order_repeats"] = orders;
     if (orders > 0) {
       ctx.note("order dependence: " + std::to_string(orders) + " shuffled orders");
-      const auto runs =
-          cluster::run_categorisations(in.data, n, cluster::order_runs(in.data, orders, seeds.second_draws), options, par);
+      const auto runs = st.runs(cluster::order_runs(in.data, orders, st.seeds.second_draws));
       const Scores s = score_runs(runs, full, in);
       data::Table order;
       for (const auto& d : in.data) order.columns.push_back(d.name);
@@ -158,28 +152,22 @@ class ExperienceNode : public study::StudyNode {
     return s;
   }
 
-  nlohmann::json full_json(const cluster::StudyRun& full, const study::Inputs& in) const {
+  nlohmann::json full_json(const study::Study& st) const {
     nlohmann::json j;
-    for (size_t c = 0; c < in.data.size(); ++c) {
-      auto score = study::score_json(full.combinations[c].labels, in);
-      score["outcome_classes"] = full.combinations[c].outcome_classes;
-      j["combinations"][in.data[c].name] = std::move(score);
+    for (size_t c = 0; c < st.in.data.size(); ++c) {
+      auto score = study::score_json(st.full.combinations[c].labels, st.in);
+      score["outcome_classes"] = st.full.combinations[c].outcome_classes;
+      j["combinations"][st.in.data[c].name] = std::move(score);
     }
-    j["unified"] = study::score_json(full.unified.labels, in);
-    j["unified"]["method"] = cluster::to_string(full.unified.method);
-    j["unified"]["k"] = full.unified.k;
-    if (!latest("reference").empty()) {
-      const auto ref = study::labels_over_objects(latest("reference"), in, "reference");
-      j["unified"]["matches_reference"] = same_partition(ref, full.unified.labels);
-    }
+    j["unified"] = study::full_unified_json(st, latest("reference"));
     return j;
   }
 
-  // The requested N that every object of every combination can supply; the
-  // largest supply if none can.
+  // The requested N that some object can supply (objects with fewer take part
+  // with all they have); the largest supply if none can.
   static std::vector<int> usable_per_object(const std::vector<int>& requested,
                                             const std::vector<cluster::CombinationData>& data) {
-    const int most = cluster::fewest_per_object(data);
+    const int most = cluster::most_per_object(data);
     std::vector<int> out;
     for (int v : requested)
       if (v <= most && std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);

@@ -29,7 +29,7 @@ class RobustnessNode : public study::StudyNode {
                "Robustness checks of chapter 5's unified categorisation (Griffith 2011, sec. 5.4.2)");
     study::add_study_inputs(c);
     c.optional_input("concatenated", "Any",
-                        "check (c): a categorisation of the objects from their concatenated features, to score")
+                     "check (c): a categorisation of the objects from their concatenated features, to score")
         .output("runs", "Matrix",
                 "one row per repeat of checks a and b: misclassified, information_gain, clusters, equals_full")
         .param_int("repeats", 10, "repeats of each check (thesis: 10)", 1, 1000000)
@@ -42,23 +42,13 @@ class RobustnessNode : public study::StudyNode {
   RobustnessNode() : StudyNode({"truth", "reference", "concatenated"}) {}
 
  protected:
-  Status run(Context& ctx, const study::Inputs& in) override {
-    const int n = int(in.objects.size());
-    const study::Seeds seeds = study::seeds(ctx);
-    const cluster::StudyOptions options = study::framework_options(ctx, seeds.learning);
-    const auto par = study::parallel(ctx);
+  Status run(Context& ctx, const study::Study& st) override {
+    const study::Inputs& in = st.in;
+    const int n = st.objects();
     const int repeats = ctx.param<int>("repeats");
-
-    const cluster::StudyRun full = cluster::run_categorisations(in.data, n, {cluster::all_interactions(in.data)},
-                                                                options, par)[0];
     nlohmann::json result;
     result["objects"] = n;
-    result["full"]["unified"] = study::score_json(full.unified.labels, in);
-    result["full"]["unified"]["method"] = cluster::to_string(full.unified.method);
-    result["full"]["unified"]["k"] = full.unified.k;
-    if (!latest("reference").empty())
-      result["full"]["unified"]["matches_reference"] =
-          same_partition(study::labels_over_objects(latest("reference"), in, "reference"), full.unified.labels);
+    result["full"]["unified"] = study::full_unified_json(st, latest("reference"));
 
     data::Table table;
     table.columns = {"misclassified", "information_gain", "clusters", "equals_full"};
@@ -71,9 +61,8 @@ class RobustnessNode : public study::StudyNode {
       return node_error(ctx, "skewed_class: no object has class '" + skewed_class + "'");
     ctx.note("check a: " + std::to_string(repeats) + " skewed object sets");
     const auto kept = cluster::draw_kept_objects(in.truth, int(cls - in.classes.begin()),
-                                                 ctx.param<int>("skewed_keep"), repeats, seeds.first_draws);
-    const auto skewed = cluster::run_categorisations(in.data, n, cluster::kept_object_runs(in.data, kept), options, par);
-    nlohmann::json a = check_json(skewed, full, in, table, rows, "skewed");
+                                                 ctx.param<int>("skewed_keep"), repeats, st.seeds.first_draws);
+    nlohmann::json a = check_json(st.runs(cluster::kept_object_runs(in.data, kept)), st, table, rows, "skewed");
     for (size_t r = 0; r < kept.size(); ++r) {
       std::vector<std::string> names_kept;
       for (int o = 0; o < n; ++o)
@@ -87,10 +76,8 @@ class RobustnessNode : public study::StudyNode {
 
     // (b) the data of one object of each class removed per combination.
     ctx.note("check b: " + std::to_string(repeats) + " runs with missing data");
-    const auto removed = cluster::draw_removed_objects(in.truth, int(in.data.size()), repeats, seeds.second_draws);
-    const auto missing =
-        cluster::run_categorisations(in.data, n, cluster::removed_object_runs(in.data, removed), options, par);
-    nlohmann::json b = check_json(missing, full, in, table, rows, "removed");
+    const auto removed = cluster::draw_removed_objects(in.truth, int(in.data.size()), repeats, st.seeds.second_draws);
+    nlohmann::json b = check_json(st.runs(cluster::removed_object_runs(in.data, removed)), st, table, rows, "removed");
     for (size_t r = 0; r < removed.size(); ++r)
       for (size_t c = 0; c < in.data.size(); ++c) {
         std::vector<std::string> gone;
@@ -115,8 +102,8 @@ class RobustnessNode : public study::StudyNode {
  private:
   // One check's runs: each unified categorisation scored (over the objects it
   // labels) and compared with the full run's on those objects.
-  static nlohmann::json check_json(const std::vector<cluster::StudyRun>& runs, const cluster::StudyRun& full,
-                                   const study::Inputs& in, data::Table& table, std::vector<std::array<double, 4>>& rows,
+  static nlohmann::json check_json(const std::vector<cluster::StudyRun>& runs, const study::Study& st,
+                                   data::Table& table, std::vector<std::array<double, 4>>& rows,
                                    const std::string& label) {
     nlohmann::json j;
     j["repeats"] = runs.size();
@@ -125,8 +112,8 @@ class RobustnessNode : public study::StudyNode {
     int equal = 0;
     std::map<std::string, int> histogram;
     for (size_t r = 0; r < runs.size(); ++r) {
-      nlohmann::json run = study::score_json(runs[r].unified.labels, in);
-      const bool same = same_partition(runs[r].unified.labels, full.unified.labels);
+      nlohmann::json run = study::score_json(runs[r].unified.labels, st.in);
+      const bool same = same_partition(runs[r].unified.labels, st.full.unified.labels);
       run["equals_full"] = same;
       run["method"] = cluster::to_string(runs[r].unified.method);
       equal += same;

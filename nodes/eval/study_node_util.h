@@ -142,6 +142,49 @@ inline std::vector<int> labels_over_objects(const Packet& p, const Inputs& in, c
   return out;
 }
 
+// Seeds of a study's independent parts, drawn from the node's seed.
+struct Seeds {
+  std::uint64_t learning, first_draws, second_draws;
+};
+inline Seeds seeds(const Context& ctx) {
+  Rng rng(data::seed_param(ctx));
+  const std::uint64_t learning = rng(), first = rng(), second = rng();
+  return {learning, first, second};
+}
+
+// A study's shared state: its data, seeds, the framework's options, and the
+// framework run on all the data in recorded order ("the full result").
+struct Study {
+  Inputs in;
+  Seeds seeds;
+  cluster::StudyOptions options;
+  cluster::ParallelFor parallel;
+  cluster::StudyRun full;
+
+  int objects() const { return int(in.objects.size()); }
+  std::vector<cluster::StudyRun> runs(const cluster::RunSubsets& subsets) const {
+    return cluster::run_categorisations(in.data, objects(), subsets, options, parallel);
+  }
+};
+
+inline Study start_study(const Context& ctx, Inputs in) {
+  Study st{std::move(in), seeds(ctx), {}, parallel(ctx), {}};
+  st.options = framework_options(ctx, st.seeds.learning);
+  st.full = st.runs({cluster::all_interactions(st.in.data)})[0];
+  return st;
+}
+
+// The full run's unified categorisation scored, with its method and p, and
+// whether it is the run's own (`reference`, when it came).
+inline nlohmann::json full_unified_json(const Study& st, const Packet& reference) {
+  nlohmann::json j = score_json(st.full.unified.labels, st.in);
+  j["method"] = cluster::to_string(st.full.unified.method);
+  j["k"] = st.full.unified.k;
+  if (!reference.empty())
+    j["matches_reference"] = same_partition(labels_over_objects(reference, st.in, "reference"), st.full.unified.labels);
+  return j;
+}
+
 // The inputs every study node has: the combinations' matrices, the truth, and the
 // run's own unified categorisation to check the full run against.
 inline void add_study_inputs(Contract& c) {
@@ -155,7 +198,8 @@ inline void add_study_inputs(Contract& c) {
 }
 
 // Base of the study nodes: keeps the latest packet of every input and, at end
-// of stream, hands the gathered Inputs to run().
+// of stream, gathers them, runs the framework on all the data and hands the
+// Study to run().
 class StudyNode : public Node {
  public:
   Status process(Context& ctx) override {
@@ -176,17 +220,18 @@ class StudyNode : public Node {
         return node_error(ctx, "input 'similarity' #" + std::to_string(i) + " (" + names.back() + ") carried no matrix");
     }
     return data::guarded(ctx, "", [&]() -> Status {
-      const Inputs in = gather(matrices_, names, latest("truth").get<data::TruthLabels>());
+      Inputs in = gather(matrices_, names, latest("truth").get<data::TruthLabels>());
       matrices_.clear();  // the study holds its own copies
-      return run(ctx, in);
+      return run(ctx, start_study(ctx, std::move(in)));
     });
   }
 
  protected:
   // The inputs besides `similarity` that the node reads (truth, reference, ...).
   explicit StudyNode(std::vector<std::string> single_ports) : single_ports_(std::move(single_ports)) {}
-  // May throw std::invalid_argument (reported naming the node).
-  virtual Status run(Context& ctx, const Inputs& in) = 0;
+  // The study proper, after the full run; may throw std::invalid_argument
+  // (reported naming the node).
+  virtual Status run(Context& ctx, const Study& st) = 0;
   // The latest packet of input `port`; empty if it carried none or is not wired.
   const Packet& latest(const std::string& port) const {
     static const Packet kNone;
@@ -199,15 +244,5 @@ class StudyNode : public Node {
   std::vector<Packet> matrices_;
   std::map<std::string, Packet> latest_;
 };
-
-// Seeds of a study's independent parts, drawn from the node's seed.
-struct Seeds {
-  std::uint64_t learning, first_draws, second_draws;
-};
-inline Seeds seeds(const Context& ctx) {
-  Rng rng(data::seed_param(ctx));
-  const std::uint64_t learning = rng(), first = rng(), second = rng();
-  return {learning, first, second};
-}
 
 }  // namespace grounded::eval::study

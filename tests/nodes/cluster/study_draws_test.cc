@@ -25,11 +25,13 @@ std::map<int, int> per_object(const CombinationData& d, const std::vector<int>& 
   return n;
 }
 
-TEST(StudyDraws, FewestPerObjectIsTheSmallestSupplyOfAnyCombination) {
+TEST(StudyDraws, FewestAndMostPerObjectOverEveryCombination) {
   CombinationData short_one = combination("b", 3, 4);
   short_one.object_of.pop_back();  // object 2 has 3
   EXPECT_EQ(fewest_per_object({combination("a", 3, 5), short_one}), 3);
+  EXPECT_EQ(most_per_object({combination("a", 3, 5), short_one}), 5);
   EXPECT_EQ(fewest_per_object({}), 0);
+  EXPECT_EQ(most_per_object({}), 0);
 }
 
 TEST(StudyDraws, ExperienceRunsDrawNOfEachObjectTheSameInEveryCombination) {
@@ -48,12 +50,19 @@ TEST(StudyDraws, ExperienceRunsDrawNOfEachObjectTheSameInEveryCombination) {
   EXPECT_GT(distinct.size(), 1u) << "repeats draw anew";
   EXPECT_EQ(experience_runs(data, 3, 5, 42), runs) << "seeded";
   EXPECT_NE(experience_runs(data, 3, 5, 43), runs);
-  try {
-    experience_runs(data, 11, 1, 0);
-    ADD_FAILURE() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("a: per_object: object 0 has only 10"), std::string::npos) << e.what();
+  EXPECT_THROW(experience_runs(data, 0, 1, 0), std::invalid_argument);
+}
+
+TEST(StudyDraws, AnObjectWithFewerThanNTakesPartWithAllItHas) {
+  CombinationData d = combination("a", 3, 6);
+  d.object_of.erase(d.object_of.begin() + 2);  // object 2's first trial was skipped: it has 5
+  const RunSubsets runs = experience_runs({d}, 6, 3, 9);
+  for (const auto& run : runs) {
+    EXPECT_EQ(per_object(d, run[0]), (std::map<int, int>{{0, 6}, {1, 6}, {2, 5}}));
+    EXPECT_TRUE(std::is_sorted(run[0].begin(), run[0].end()));
   }
+  const RunSubsets fewer = experience_runs({d}, 4, 3, 9);
+  for (const auto& run : fewer) EXPECT_EQ(per_object(d, run[0]), (std::map<int, int>{{0, 4}, {1, 4}, {2, 4}}));
 }
 
 TEST(StudyDraws, OrderRunsArePermutationsOfAllTheData) {
