@@ -110,8 +110,10 @@ TEST(ContactEvents, ImpactOnsetImpulseAndSilenceWhenNothingTouches) {
   // Normal impulse of the first contact step: between m v (no bounce) and m v (1 + e).
   const double mv = block.mass * std::sqrt(2 * 9.81 * fall);
   EXPECT_GT(first_impulse, 0.3 * mv);
-  EXPECT_LT(first_impulse, 1.5 * mv);
-  // Ground truth sees the contact and the block inside.
+  const double e = std::min(w.materials().get("metal").restitution, w.materials().get("plastic").restitution);
+  EXPECT_LT(first_impulse, (1 + e) * mv * 1.05);
+  // Once it has stopped bouncing, ground truth sees the contact and the block inside.
+  w.step_for(1.0);
   EXPECT_TRUE(w.block_inside(obj, blk));
   bool touching = false;
   for (const auto& c : w.ground_truth().contacts) touching |= (c.body_a == obj && c.body_b == blk);

@@ -52,7 +52,9 @@ TEST(Materials, AllSevenKindsWithSoundAndPairRules) {
   EXPECT_LT(t.get("metal").sound.damping * 10, t.get("wicker").sound.damping);
   const ContactSurface s = combine(t.get("rubber"), t.get("plastic"));
   EXPECT_NEAR(s.mu, std::sqrt(1.0 * 0.45), 1e-12);
-  EXPECT_NEAR(s.restitution, 0.35, 1e-12);
+  // The pair takes the smaller restitution (Gazebo's rule): here plastic's, below rubber's.
+  ASSERT_LT(t.get("plastic").restitution, t.get("rubber").restitution);
+  EXPECT_EQ(s.restitution, t.get("plastic").restitution);
   EXPECT_NEAR(s.kp, 1.0 / (1.0 / 2e5 + 1.0 / 2e6), 1e-6);
   EXPECT_THROW(t.get("unobtainium"), std::invalid_argument);
 }
