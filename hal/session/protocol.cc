@@ -195,22 +195,30 @@ Protocol load_protocol(const std::string& path) {
 Protocol load_shipped_protocol(const std::string& name) { return load_protocol(sim::sim_data_path("protocols/" + name + ".yaml")); }
 
 ColourRange colour_range_for(float r, float g, float b) {
-  const float mx = std::max({r, g, b}), mn = std::min({r, g, b});
-  const float v = mx, s = mx > 0 ? (mx - mn) / mx : 0.0f;
+  // The camera writes sRGB, which lifts dark channels and so lowers saturation (the teal table,
+  // linear saturation 0.8, images at about 0.5): judge the colour as the camera shows it.
+  auto to_srgb = [](float c) {
+    const double x = std::clamp(static_cast<double>(c), 0.0, 1.0);
+    return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
+  };
+  const double R = to_srgb(r), G = to_srgb(g), B = to_srgb(b);
+  const double mx = std::max({R, G, B}), mn = std::min({R, G, B});
+  const double v = mx, s = mx > 0 ? (mx - mn) / mx : 0.0;
   ColourRange c;
   auto byte = [](double x) { return std::clamp(static_cast<int>(std::lround(x * 255.0)), 0, 255); };
-  if (s < 0.3f) {
-    // A grey: hue is meaningless; keep the low saturation and a band around its brightness
-    // (Lambert shading darkens faces turned from the light, so the band reaches well below).
-    c.s_max = byte(0.25);
+  if (s < 0.2) {
+    // A grey: hue is meaningless; keep a low saturation (rendered greys stay below 0.1 with the
+    // camera's noise; the table, the wall and the robot's paint are above 0.4) and a band around
+    // its brightness (Lambert shading darkens faces turned from the light, so it reaches well below).
+    c.s_max = byte(0.18);
     c.v_min = byte(std::max(0.0, v * 0.45 - 0.02));
     c.v_max = byte(std::min(1.0, v * 1.25 + 0.05));
     return c;
   }
   double h = 0;  // degrees
-  if (mx == r) h = 60.0 * std::fmod((g - b) / (mx - mn) + 6.0, 6.0);
-  else if (mx == g) h = 60.0 * ((b - r) / (mx - mn) + 2.0);
-  else h = 60.0 * ((r - g) / (mx - mn) + 4.0);
+  if (mx == R) h = 60.0 * std::fmod((G - B) / (mx - mn) + 6.0, 6.0);
+  else if (mx == G) h = 60.0 * ((B - R) / (mx - mn) + 2.0);
+  else h = 60.0 * ((R - G) / (mx - mn) + 4.0);
   const int centre = static_cast<int>(std::lround(h / 2.0)) % 180;  // OpenCV hue 0..179
   c.h_min = (centre - 8 + 180) % 180;
   c.h_max = (centre + 8) % 180;

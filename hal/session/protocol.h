@@ -74,8 +74,9 @@ Protocol load_protocol(const std::string& path);
 // A shipped protocol by name ("ch4", "ch5", "ch5_novel", ...): graphs/protocols/<name>.yaml.
 Protocol load_shipped_protocol(const std::string& name);
 
-// A colour range around an RGB colour (0..1): hue +-10 degrees for saturated colours, a band of
-// low saturation and the colour's brightness for greys, white and black.
+// A colour range around a surface's linear RGB albedo (0..1, as the object-set files give it),
+// judged as the camera shows it (sRGB): hue +-16 degrees for saturated colours, a band of low
+// saturation and the colour's brightness for greys, white and black.
 ColourRange colour_range_for(float r, float g, float b);
 
 }  // namespace grounded::hal

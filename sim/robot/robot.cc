@@ -47,9 +47,16 @@ Eigen::Isometry3d along_y(double x, double y, double z) {
   return Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(-pi / 2, Eigen::Vector3d::UnitX());
 }
 
-// The hand wears a magenta marker colour (chapter 6 tracks the hand by colour; no object has it).
-const Eigen::Vector3f kLinkColour{0.85f, 0.85f, 0.87f}, kHandColour{0.85f, 0.15f, 0.60f};
-const Eigen::Vector3f kRubberColour{0.10f, 0.10f, 0.10f};
+// Marker colours, as a lab would paint a robot that tracks objects by colour. The hand, fingers
+// included, is magenta (chapter 6 tracks it; no object has that hue). The links and the torso
+// are violet: a hue (about 252 degrees as the camera shows it) between the blue block's and the
+// purple objects', saturated enough (0.45 in sRGB) that no grey range accepts it, so neither the
+// grey metal cans, the white styrofoam bucket nor the black bed riser share a colour with the
+// robot (white links and black finger pads made the colour tracker follow the arm instead of a
+// grey can, the fingers instead of a black riser).
+const Eigen::Vector3f kLinkColour{0.28f, 0.20f, 0.75f}, kHandColour{0.85f, 0.15f, 0.60f};
+const Eigen::Vector3f kFingerColour = kHandColour;
+const Eigen::Vector3f kTorsoColour{0.14f, 0.10f, 0.40f};
 
 // Visual and collision parts of link i (1-based) in frame i.
 std::vector<Primitive> link_parts(int i) {
@@ -274,7 +281,7 @@ Robot::Robot(World& world) : world_(world) {
     const double y = i == 0 ? -0.22 : 0.22;
     build_arm(i, Eigen::Isometry3d(Eigen::Translation3d(0.0, y, 0.40)));
   }
-  const Eigen::Vector3f torso{0.30f, 0.32f, 0.36f};
+  const Eigen::Vector3f torso = kTorsoColour;
   static_visuals_.push_back(make_box(Eigen::Vector3d(0.10, 0.16, 0.55), at(-0.18, 0, -0.10), torso));
   static_visuals_.push_back(make_box(Eigen::Vector3d(0.07, 0.09, 0.08), at(-0.12, 0, 0.68), torso));
   for (int i = 0; i < n; ++i)
@@ -381,11 +388,11 @@ void Robot::build_hand(Arm& arm, int palm, const Eigen::Isometry3d& world_from_p
       f.bodies.push_back(base);
     }
     const int medial = add(fname + "_medial", knuckle, Eigen::Vector3d(0.0125, 0.009, 0.5 * kMedialLength),
-                           0.5 * kMedialLength, kMedialMass, finger_material, kRubberColour);
+                           0.5 * kMedialLength, kMedialMass, finger_material, kFingerColour);
     f.inner = hinge(medial, base, knuckle, axis, 0, kInnerMax);
     const Eigen::Vector3d tip = knuckle + Eigen::Vector3d(0, 0, kMedialLength);
     const int distal = add(fname + "_distal", tip, Eigen::Vector3d(0.0115, 0.008, 0.5 * kDistalLength),
-                           0.5 * kDistalLength, kDistalMass, finger_material, kRubberColour);
+                           0.5 * kDistalLength, kDistalMass, finger_material, kFingerColour);
     f.distal = hinge(distal, medial, tip, axis, 0, kDistalMax);
     f.bodies.push_back(medial);
     f.bodies.push_back(distal);

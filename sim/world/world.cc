@@ -530,6 +530,7 @@ SceneView World::scene_view() const {
   SceneView v;
   v.lights = lights_;
   v.ambient = ambient_;
+  v.background_rgb = config_.table.background_rgb;
   for (const Primitive& p : table_.visuals) v.primitives.push_back(p);
   if (robot_)
     for (const Primitive& p : robot_->static_visuals()) v.primitives.push_back(p);

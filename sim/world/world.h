@@ -40,9 +40,13 @@ struct TableConfig {
   Eigen::Vector2d size{1.1, 1.4};     // x (depth away from the robot), y (width)
   double thickness = 0.04;
   std::string material = "wood";
-  // A teal laminate: no object or block of the shipped sets has its hue, and its saturation sets it
-  // apart from the grey, white and black objects, so colour segmentation sees objects, not table.
-  Eigen::Vector3f rgb{0.30f, 0.50f, 0.50f};
+  // A teal laminate: no object or block of the shipped sets has its hue (180 degrees), and its
+  // saturation as the camera shows it (0.53 in sRGB) sets it apart from the grey, white and black
+  // objects, so colour segmentation sees objects, not table.
+  Eigen::Vector3f rgb{0.08f, 0.40f, 0.40f};
+  // The lab beyond the table (the renderer's background): an olive wall, a hue (about 98 degrees in
+  // sRGB) between the yellow and the green objects' and as saturated as the table.
+  Eigen::Vector3f background_rgb{0.17f, 0.38f, 0.09f};
 };
 
 struct WorldConfig {
