@@ -3,7 +3,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace grounded::cli {
@@ -26,7 +28,8 @@ struct Commands {
   std::vector<std::string> record_streams;
   std::string log;
   std::string hal;  // run --hal BINDING[:ARG]
-  int threads = 1;
+  // Results are identical for any count, so use every core unless told otherwise.
+  int threads = int(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
   int64_t seed = -1;
   std::string describe;
   bool json = false;

@@ -11,7 +11,10 @@ rm -rf "$work"
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 cmake -S "$here" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/build" >/dev/null
-"$work/prefix/bin/grounded" nodes --plugin "$work/build/libscale_nodes.so" | grep -q '^example.Scale '
+# To a file first: `grep -q` in a pipe exits at the first match and, under pipefail, the listing's
+# SIGPIPE would fail the check once the node list outgrows the pipe's buffer.
+"$work/prefix/bin/grounded" nodes --plugin "$work/build/libscale_nodes.so" > "$work/nodes.txt"
+grep -q '^example.Scale ' "$work/nodes.txt"
 "$work/prefix/bin/grounded" run --plugin "$work/build/libscale_nodes.so" "$here/scale.yaml" --out "$work/run" >/dev/null
 python3 - "$work/run/results.json" "$here/../../graphs/data/three_blobs.csv" <<'PY'
 import csv, json, sys

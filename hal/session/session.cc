@@ -144,6 +144,7 @@ bool Session::next(RecordedInteraction& out) {
     if (next_trial_ >= schedule_.size()) return false;
     const TrialRef t = schedule_[next_trial_];
     if (run_trial(t)) {
+      looked_[t.object] = true;
       for (auto& r : pending_) ready_.push_back(std::move(r));
       pending_.clear();
       ++next_trial_;
@@ -178,8 +179,9 @@ bool Session::run_trial(const TrialRef& t) {
     // A still frame of the object on the table, the arm at its ready pose, for visual models.
     const ProtocolStep look{"look", {SensorKind::Rgbd}};
     bool ok = true;
+    // Marked done in next() only when the trial completes: a failed attempt discards what it
+    // recorded, its look included, so the next attempt looks again.
     run_step(look, t, trial_seed_, ok, false);
-    looked_[t.object] = true;
   }
   const bool whole = !protocol_.record_trial.empty();
   const ProtocolStep trial_step{"trial", protocol_.record_trial};

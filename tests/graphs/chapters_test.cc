@@ -150,7 +150,7 @@ TEST(Chapters, KilledRecordingSessionLeavesAReadableLog) {
     _exit(127);
   }
   // Wait until the log has grown past its first frames, then kill without warning.
-  for (int i = 0; i < 600 && (!fs::exists(log) || fs::file_size(log) < 4'000'000); ++i)
+  for (int i = 0; i < 600 && (!fs::exists(log) || fs::file_size(log) < 16'000'000); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_EQ(::kill(child, SIGKILL), 0);
   int status = 0;
