@@ -50,7 +50,7 @@ nodes:
     outputs: {out: history_z}
   - id: categorise
     type: cluster.XMeans
-    params: {k_min: 1, k_max: 3}
+    params: {k_min: 2, k_max: 3}   # k_min: Weka XMeans' default (see ch5_multimodal.yaml)
     inputs: {points: history_z}
     outputs: {labels: categories}
   - id: evaluate

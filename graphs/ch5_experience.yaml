@@ -15,6 +15,12 @@ params:
   per_object: [10, 20, 30, 40, 50, 60, 70, 80, 90, 100]   # N (capped at what the run recorded)
   repeats: 100        # random draws per N (thesis: 100)
   order_repeats: 100  # shuffled orders of all the data (thesis: 100)
+  # X-means bounds on the categories of one combination. The lower bound is Weka's XMeans default
+  # (-L 2): X-means' local BIC test cannot split a region made of two tight sub-clusters of two
+  # outcome classes each (a split into halves that are themselves mixtures scores below the
+  # parent), so from k = 1 it stopped at one category where four were plain (ch5 flip/audio at 3
+  # trials). Objects whose occurrence vectors are all the same still form one category.
+  categories_min: 2
   categories_max: 4   # X-means upper bound on categories per combination, as ch5_multimodal
 nodes:
   - foreach: {behaviour: "${behaviours}", modality: [audio, vision]}
@@ -31,7 +37,7 @@ nodes:
   - id: summary
     type: eval.Experience
     params: {per_object: "${per_object}", repeats: "${repeats}", order_repeats: "${order_repeats}",
-             categories_max: "${categories_max}"}
+             categories_min: "${categories_min}", categories_max: "${categories_max}"}
     inputs: {similarity: ["similarity.*"], truth: truth, reference: run_unified}
     outputs: {curve: experience_curve, order: order_dependence}
   - id: write_curve

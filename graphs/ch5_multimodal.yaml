@@ -12,6 +12,12 @@ params:
   behaviours: [drop_block, grasp_object, move_right, shake, flip, drop_object]
   som_rows: 6
   som_cols: 6
+  # X-means bounds on the categories of one combination. The lower bound is Weka's XMeans default
+  # (-L 2): X-means' local BIC test cannot split a region made of two tight sub-clusters of two
+  # outcome classes each (a split into halves that are themselves mixtures scores below the
+  # parent), so from k = 1 it stopped at one category where four were plain (ch5 flip/audio at 3
+  # trials). Objects whose occurrence vectors are all the same still form one category.
+  categories_min: 2
   categories_max: 4   # X-means upper bound on categories per combination
 hal: {binding: sim}
 nodes:
@@ -45,7 +51,7 @@ nodes:
     outputs: {out: joined_occurrences}
   - id: categorise_concatenated
     type: cluster.XMeans
-    params: {k_min: 1, k_max: "${categories_max}"}
+    params: {k_min: "${categories_min}", k_max: "${categories_max}"}
     inputs: {points: joined_occurrences}
     outputs: {labels: concatenated.clusters}
   - id: evaluate_concatenated

@@ -12,6 +12,12 @@ params:
   behaviours: [drop_block, grasp_object, move_right, shake, flip, drop_object]
   repeats: 10         # repeats of checks a and b (thesis: 10)
   skewed_keep: 4      # check a: non-containers kept (thesis: 4 of 10)
+  # X-means bounds on the categories of one combination. The lower bound is Weka's XMeans default
+  # (-L 2): X-means' local BIC test cannot split a region made of two tight sub-clusters of two
+  # outcome classes each (a split into halves that are themselves mixtures scores below the
+  # parent), so from k = 1 it stopped at one category where four were plain (ch5 flip/audio at 3
+  # trials). Objects whose occurrence vectors are all the same still form one category.
+  categories_min: 2
   categories_max: 4   # X-means upper bound on categories per combination, as ch5_multimodal
 nodes:
   - foreach: {behaviour: "${behaviours}", modality: [audio, vision]}
@@ -38,13 +44,13 @@ nodes:
     outputs: {out: joined_occurrences}
   - id: categorise_concatenated
     type: cluster.XMeans
-    params: {k_min: 1, k_max: "${categories_max}"}
+    params: {k_min: "${categories_min}", k_max: "${categories_max}"}
     inputs: {points: joined_occurrences}
     outputs: {labels: concatenated.clusters}
 
   - id: summary
     type: eval.Robustness
-    params: {repeats: "${repeats}", skewed_keep: "${skewed_keep}", categories_max: "${categories_max}"}
+    params: {repeats: "${repeats}", skewed_keep: "${skewed_keep}", categories_min: "${categories_min}", categories_max: "${categories_max}"}
     inputs: {similarity: ["similarity.*"], truth: truth, reference: run_unified, concatenated: concatenated.clusters}
     outputs: {runs: robustness_runs}
   - id: write_runs

@@ -54,7 +54,7 @@ nodes:
     outputs: {occurrence: occurrence}
   - id: categorise
     type: cluster.XMeans
-    params: {k_min: 1, k_max: 4}
+    params: {k_min: 2, k_max: 4}   # k_min: Weka XMeans' default (see ch5_multimodal.yaml)
     inputs: {points: occurrence}
     outputs: {labels: categories}
   - id: evaluate

@@ -3,7 +3,7 @@
 # recursive normalised cut (alpha 0.995, beta 0.4) = outcome classes -> occurrence vector per
 # object -> X-means = the categorisation; information gain against the human labels with a
 # 100-shuffle baseline. Stream names place the figures in the run's summary (eval.Summary).
-params: {behaviour: drop_block, modality: audio, som_rows: 6, som_cols: 6, categories_max: 4}
+params: {behaviour: drop_block, modality: audio, som_rows: 6, som_cols: 6, categories_min: 2, categories_max: 4}
 nodes:
   - id: som_${behaviour}_${modality}
     type: seq.SomTrain
@@ -29,7 +29,7 @@ nodes:
     outputs: {occurrence: "occurrence_${behaviour}_${modality}"}
   - id: categorise_${behaviour}_${modality}
     type: cluster.XMeans
-    params: {k_min: 1, k_max: "${categories_max}"}
+    params: {k_min: "${categories_min}", k_max: "${categories_max}"}
     inputs: {points: "occurrence_${behaviour}_${modality}"}
     outputs: {labels: "combinations.${behaviour}/${modality}.clusters"}
   - id: evaluate_${behaviour}_${modality}

@@ -31,6 +31,7 @@ inline void add_framework_params(Contract& c) {
   c.param_float("alpha", 0.995, "normalised cut: a split is accepted when its Ncut is below alpha", 1e-12, 1e12)
       .param_float("beta", 0.40, "normalised cut: a part is split again only if it holds >= beta of the items", 0.0,
                    1.0)
+      .param_int("categories_min", 2, "X-means lower bound on the categories of one combination", 1, 100000)
       .param_int("categories_max", 4, "X-means upper bound on the categories of one combination", 1, 100000)
       .param_int("consensus_k_min", 2, "smallest number of consensus clusters tried", 1, 100000)
       .param_int("consensus_k_max", 10, "largest number of consensus clusters tried", 1, 100000)
@@ -43,6 +44,7 @@ inline cluster::StudyOptions framework_options(const Context& ctx, std::uint64_t
   cluster::StudyOptions o;
   o.categorise.ncut.alpha = ctx.param<double>("alpha");
   o.categorise.ncut.beta = ctx.param<double>("beta");
+  o.categorise.k_min = ctx.param<int>("categories_min");
   o.categorise.k_max = ctx.param<int>("categories_max");
   o.unify.consensus.k_min = ctx.param<int>("consensus_k_min");
   o.unify.consensus.k_max = ctx.param<int>("consensus_k_max");
