@@ -20,6 +20,11 @@ option(GROUNDED_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 if(GROUNDED_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen stops trusting glibc's 16-byte malloc alignment under ASan and pads its own blocks, but
+  # Orocos KDL (built without ASan) allocates Eigen vectors with plain malloc: a JntArray resized
+  # by our inline Eigen code and allocated inside KDL was freed with the wrong convention. Keep the
+  # convention of the libraries we link (true on x86-64 and arm64 glibc).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
