@@ -110,7 +110,9 @@ TEST(WamSession, Chapter5TrialOnWamEmulatedMatchesSim) {
     EXPECT_LE(std::llabs(dw - ds), kDurationTolerance) << s.behaviour;
     EXPECT_LE(std::abs(double(wam.rgbd_frames[i]) - double(sim.rgbd_frames[i])), 1.0) << s.behaviour;
     EXPECT_NEAR(double(w.audio.samples.size()), double(s.audio.samples.size()), 0.01 * 44100 * ds * 1e-9) << s.behaviour;
-    if (s.behaviour != "look") EXPECT_NEAR(double(w.audio.samples.size()), dw * 1e-9 * 44100, 0.01 * 44100) << s.behaviour;
+    if (s.behaviour != "look") {
+      EXPECT_NEAR(double(w.audio.samples.size()), dw * 1e-9 * 44100, 0.01 * 44100) << s.behaviour;
+    }
     if (s.behaviour == "flip") held = false;
     if (held) {
       EXPECT_EQ(outcome(w.truth), std::string(outcome(s.truth))) << s.behaviour;
