@@ -125,24 +125,30 @@ void SimRobot::advance_ns(std::int64_t ns) {
   }
 }
 
+void drain_rig_sensors(sim::SensorRig& rig, BufferedSensor<RgbdCamera, RgbdSample>* rgbd,
+                       const std::array<std::unique_ptr<BufferedSensor<Camera, ImageSample>>, 2>& cameras,
+                       BufferedSensor<Microphone, AudioBlock>* microphone, int sample_rate_hz) {
+  if (rgbd)
+    for (sim::TimedRgbd& f : rig.drain_rgbd())
+      rgbd->push(RgbdSample{to_ns(f.time_s), f.index, std::move(f.frame.colour), std::move(f.frame.depth)});
+  for (sim::TimedImage& im : rig.drain_head_images())
+    if (cameras[im.camera]) cameras[im.camera]->push(ImageSample{to_ns(im.time_s), im.index, std::move(im.image)});
+  if (microphone) {
+    std::vector<std::int16_t> audio = rig.drain_audio();
+    if (!audio.empty()) {
+      const std::int64_t first = rig.audio_samples_rendered() - static_cast<std::int64_t>(audio.size());
+      // Exact integer time of sample `first`: first * 1e9 / rate ns.
+      microphone->push(AudioBlock{first * 1000000000LL / sample_rate_hz, first, sample_rate_hz, std::move(audio)});
+    }
+  }
+  rig.drain_contact_events();  // the rig keeps them for the microphone; the HAL has no use yet
+}
+
 void SimRobot::drain_sensors() {
   for (sim::ProprioSample& s : world_.robot().drain_proprioception())
     proprio_->push(ProprioSample{to_ns(s.time_s), s.q[0], s.dq[0], s.tau[0], s.hand_q[0]});
-  if (rgbd_)
-    for (sim::TimedRgbd& f : rig_.drain_rgbd())
-      rgbd_->push(RgbdSample{to_ns(f.time_s), f.index, std::move(f.frame.colour), std::move(f.frame.depth)});
-  for (sim::TimedImage& im : rig_.drain_head_images())
-    if (cameras_[im.camera]) cameras_[im.camera]->push(ImageSample{to_ns(im.time_s), im.index, std::move(im.image)});
-  if (microphone_) {
-    std::vector<std::int16_t> audio = rig_.drain_audio();
-    if (!audio.empty()) {
-      const int rate = static_cast<int>(config_.rig.microphone_options.sample_rate_hz);
-      const std::int64_t first = rig_.audio_samples_rendered() - static_cast<std::int64_t>(audio.size());
-      // Exact integer time of sample `first`: first * 1e9 / rate ns.
-      microphone_->push(AudioBlock{first * 1000000000LL / rate, first, rate, std::move(audio)});
-    }
-  }
-  rig_.drain_contact_events();  // the rig keeps them for the microphone; the HAL has no use yet
+  drain_rig_sensors(rig_, rgbd_.get(), cameras_, microphone_.get(),
+                    static_cast<int>(config_.rig.microphone_options.sample_rate_hz));
 }
 
 }  // namespace grounded::hal

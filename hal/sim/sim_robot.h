@@ -34,6 +34,14 @@ struct SimRobotConfig {
   double hand_max_force_n = 20.0;      // about the sim's fixed 1 N*m finger torque at the fingertip
 };
 
+// Moves what the rig has rendered since the last call into the HAL's buffers (time_ns = the
+// sample's simulated time; audio blocks stamped with their first sample's exact integer time) and
+// drops the rig's contact events. Shared by every binding that sees through the sim's sensors.
+// nullptr buffers: that sensor is off.
+void drain_rig_sensors(sim::SensorRig& rig, BufferedSensor<RgbdCamera, RgbdSample>* rgbd,
+                       const std::array<std::unique_ptr<BufferedSensor<Camera, ImageSample>>, 2>& cameras,
+                       BufferedSensor<Microphone, AudioBlock>* microphone, int sample_rate_hz);
+
 class SimRobot : public Robot {
  public:
   // Throws std::invalid_argument if the world has no robot.

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "hal/sim/sim_robot.h"
 #include "sim/robot/robot.h"
 
 namespace grounded::hal::wam {
@@ -71,21 +72,8 @@ void EmulatedWamRobot::move_proprioception() {
 void EmulatedWamRobot::step_world() {
   rig_.step();
   world_.robot().drain_proprioception();  // the sim servo's samples (see the header)
-  // The same conversions as the sim binding (SimRobot::drain_sensors).
-  if (rgbd_)
-    for (sim::TimedRgbd& f : rig_.drain_rgbd())
-      rgbd_->push(RgbdSample{to_ns(f.time_s), f.index, std::move(f.frame.colour), std::move(f.frame.depth)});
-  for (sim::TimedImage& im : rig_.drain_head_images())
-    if (cameras_[im.camera]) cameras_[im.camera]->push(ImageSample{to_ns(im.time_s), im.index, std::move(im.image)});
-  if (microphone_) {
-    std::vector<std::int16_t> audio = rig_.drain_audio();
-    if (!audio.empty()) {
-      const int rate = static_cast<int>(config_.rig.microphone_options.sample_rate_hz);
-      const std::int64_t first = rig_.audio_samples_rendered() - static_cast<std::int64_t>(audio.size());
-      microphone_->push(AudioBlock{first * 1000000000LL / rate, first, rate, std::move(audio)});
-    }
-  }
-  rig_.drain_contact_events();  // the rig keeps them for the microphone; the HAL has no use yet
+  drain_rig_sensors(rig_, rgbd_.get(), cameras_, microphone_.get(),
+                    static_cast<int>(config_.rig.microphone_options.sample_rate_hz));
 }
 
 }  // namespace grounded::hal::wam
