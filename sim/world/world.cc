@@ -99,8 +99,12 @@ World::World(WorldConfig config)
   // the step lock (writing it here could land in the middle of another world's step).
   ode_random_state_ = static_cast<unsigned long>(config_.seed);
   world_.reset(dWorldCreate());
-  space_.reset(dHashSpaceCreate(nullptr));
-  dHashSpaceSetLevels(space_.get(), -4, 2);
+  // A simple space (every pair's bounding boxes tested) rather than a hash space: a scene holds
+  // about 35 geoms (robot links, a shell's bottom and wall segments, the block, the table), where
+  // ~600 box tests cost a third of what hashing them into cells does (bench_sim, physics: the
+  // space went from 6.7 % to 1.9 % of the step). Both report the same overlapping pairs, and
+  // collide() orders them by creation, so results are unchanged bit for bit.
+  space_.reset(dSimpleSpaceCreate(nullptr));
   dSpaceSetCleanup(space_.get(), 0);  // geoms are owned by their SimBody
   contacts_.reset(dJointGroupCreate(0));
   dWorldID w = world_.get();
