@@ -266,7 +266,8 @@ SparseCodingModel train_sparse_coding(const Eigen::MatrixXd& samples, const Spar
     B = learn_bases_dual(X, S, options.basis_norm, B);
     const double f = objective(S);
     model.iterations = it + 1;
-    if (previous - f <= options.tolerance * std::abs(previous)) break;
+    // (The first alternation has nothing to compare with: inf - f <= tol * inf would stop there.)
+    if (std::isfinite(previous) && previous - f <= options.tolerance * std::abs(previous)) break;
     previous = f;
   }
   model.bases = B;

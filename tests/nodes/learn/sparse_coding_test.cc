@@ -147,6 +147,12 @@ TEST(SparseCoding, LearnsTwoBasesAndClassifiesNovelImages) {
   const SparseCodingModel again = train_sparse_coding(train, opt);
   EXPECT_TRUE(again.bases == model.bases);  // deterministic for a seed
   EXPECT_LT(model.objective, 0.5 * train.squaredNorm());
+  // It alternates until the objective stops falling, not once: the first alternation has no
+  // previous objective to compare with (an infinite one used to stop every run there).
+  EXPECT_GT(model.iterations, 1);
+  SparseCodingOptions once = opt;
+  once.iterations = 1;
+  EXPECT_LT(model.objective, train_sparse_coding(train, once).objective);
 }
 
 TEST(SparseCoding, RejectsBadInput) {
