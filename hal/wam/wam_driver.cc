@@ -11,6 +11,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr int kMinMotorFirmware = 175, kMinSafetyFirmware = 61;
 constexpr double kInnerRatio = 125.0, kSpreadRatio = 17.5;
+constexpr double kStreamLag_s = 0.02;  // a streamed reference closes what it lags with this time constant
 
 std::string ms(std::int64_t ns) {
   std::ostringstream s;
@@ -380,15 +381,42 @@ void WamDriver::run_cycle() {
 }
 
 void WamDriver::reset_reference() {
-  reference_ = target_ = q_;
+  reference_ = target_ = streamed_ = q_;
   reference_velocity_.setZero();
   reference_acceleration_.setZero();
 }
 
 void WamDriver::advance_reference(double dt) {
+  const double a = options_.max_acceleration;
+  if (streaming_) {
+    // A streamed target (a new point of a path every cycle): the reference moves at the
+    // stream's own velocity plus a correction of what it lags (time constant kStreamLag_s), its
+    // speed and acceleration bounded as below; it lands on the target once the stream has
+    // stopped and it is there. (The stop-at-the-target profile below, applied to a target
+    // that moves every cycle, lands on it with zero speed every few cycles and starts again:
+    // reference accelerations of +-max_acceleration alternating cycle by cycle, which the
+    // inverse-dynamics feedforward turned into torques alternating between the joint limits.)
+    for (int i = 0; i < 7; ++i) {
+      const double stream_v = (target_[i] - streamed_[i]) / dt;
+      const double e = target_[i] - reference_[i];
+      const double v = reference_velocity_[i];
+      if (stream_v == 0 && std::abs(e) <= 1e-6 && std::abs(v) <= 1e-3) {
+        reference_[i] = target_[i];
+        reference_acceleration_[i] = -v / dt;
+        reference_velocity_[i] = 0;
+        continue;
+      }
+      const double wanted = std::clamp(stream_v + e / kStreamLag_s, -max_speed_, max_speed_);
+      const double nv = v + std::clamp(wanted - v, -a * dt, a * dt);
+      reference_acceleration_[i] = (nv - v) / dt;
+      reference_velocity_[i] = nv;
+      reference_[i] += nv * dt;
+    }
+    streamed_ = target_;
+    return;
+  }
   // Per joint: accelerate (at most max_acceleration) towards the speed that still stops at the
   // target, capped at max_speed; land exactly on the target once within one step.
-  const double a = options_.max_acceleration;
   for (int i = 0; i < 7; ++i) {
     const double e = target_[i] - reference_[i];
     const double v = reference_velocity_[i];
@@ -420,12 +448,15 @@ void WamDriver::move_joints(const Vector7d& q, double max_speed) {
   check.check_speed(max_speed, "WamDriver::move_joints");
   target_ = q;
   max_speed_ = max_speed;
+  streaming_ = false;
   torque_command_.reset();
 }
 
 void WamDriver::set_target(const Vector7d& q) {
   check_fault();
   LimitChecker(options_.limits).check_positions(q, "WamDriver::set_target");
+  if (!streaming_ || torque_command_) streamed_ = q;  // a new stream: no stream velocity yet
+  streaming_ = true;
   target_ = q;
   max_speed_ = options_.limits.max_velocity.minCoeff();
   torque_command_.reset();

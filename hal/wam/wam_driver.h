@@ -95,7 +95,9 @@ class WamDriver {
   // the position limits or a speed beyond the velocity limits throws std::invalid_argument;
   // a torque beyond a limit is a fault.
   void move_joints(const Vector7d& q, double max_speed);
-  // Streams a reference target (Cartesian moves re-solved every cycle); moves at the velocity limits.
+  // Streams a reference target (Cartesian moves re-solved every cycle): the reference follows
+  // the stream's velocity (closing its lag in 20 ms) within the velocity limits and
+  // max_acceleration, rather than stopping at each point as move_joints does.
   void set_target(const Vector7d& q);
   void command_torques(const Vector7d& tau);  // torque mode: tau + gravity compensation, until the next move
   void estop(const std::string& why);
@@ -108,6 +110,7 @@ class WamDriver {
   const Vector7d& dq() const { return dq_; }
   const Vector7d& commanded_torques() const { return tau_; }  // N*m sent in the last cycle
   const Vector7d& target() const { return target_; }
+  const Vector7d& reference() const { return reference_; }  // where the PD pulls this cycle
   bool at_target(double tolerance) const;
   int safety_mode() const { return safety_mode_; }
   bool active() const { return safety_mode_ == 2; }
@@ -158,6 +161,8 @@ class WamDriver {
   Vector7d reference_ = Vector7d::Zero(), reference_velocity_ = Vector7d::Zero(), reference_acceleration_ = Vector7d::Zero();
   Vector7d target_ = Vector7d::Zero();
   double max_speed_ = 1.0;
+  bool streaming_ = false;                 // set_target (a path streamed cycle by cycle), not move_joints
+  Vector7d streamed_ = Vector7d::Zero();   // the streamed target the reference saw last cycle
   std::optional<Vector7d> torque_command_;
   std::int64_t last_position_ns_ = 0, hand_command_ns_ = 0;
   HandState hand_;

@@ -38,6 +38,11 @@ class WamRobot::WamArm : public Arm {
     pose.linear() = Eigen::Quaterniond(from_.rotation()).slerp(s, Eigen::Quaterniond(to_.rotation())).toRotationMatrix();
     sim::IkOptions o;
     o.max_iterations = 30;
+    // Solved to well under a cycle's motion: with the default tolerances (0.1 mm, 1 mrad) a
+    // converged seed comes back unchanged, and the slow ends of the path streamed as a staircase
+    // (a step every few cycles), whose steps the driver's feedforward turned into torque spikes.
+    o.position_tolerance = 1e-6;
+    o.orientation_tolerance = 1e-5;
     const sim::IkResult r = sim::solve_ik(robot_.driver_.target(), base_target(pose), tool(), o);
     robot_.driver_.set_target(r.q);
     if (x >= 1.0) linear_ = false;

@@ -3,6 +3,8 @@
 // the dynamics model under them.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
@@ -164,6 +166,37 @@ TEST(WamDriver, JointMoveEndsAtTheTarget) {
   EXPECT_TRUE(driver.at_target(0.01));
   EXPECT_LT(rig.plant->dq().cwiseAbs().maxCoeff(), 0.05);
   EXPECT_THROW(driver.move_joints(Vector7d::Constant(5.0), 1.0), std::invalid_argument);  // nothing moves
+  rig.expect_every_torque_frame_within_limits(driver);
+}
+
+// A path streamed one target per cycle (what a straight-line move does): the reference follows
+// the stream at its own speed. Before, each target was a stop-at-the-target move, so slow joints
+// landed and restarted every few cycles and the feedforward of those +-40 rad/s^2 reference
+// steps drove torques from one joint limit to the other cycle by cycle (the arm swung 2 cm off a
+// descent: the flipped-object grasp that failed on wam:emulated).
+TEST(WamDriver, AStreamedPathIsFollowedWithSmoothTorques) {
+  Rig rig;
+  WamDriver driver(rig.bus);
+  rig.start_active(driver);
+  rig.run_for(driver, 0.2);
+  const Vector7d q0 = driver.q();
+  Vector7d delta;
+  delta << 0.10, 0.15, -0.10, 0.10, 0.15, -0.20, 0.20;
+  const int n = 1000;  // 2 s, smoothstep: slow at both ends (0.1 mrad steps), 0.15 rad/s at most
+  double worst_step = 0, worst_error = 0;
+  Vector7d previous = driver.commanded_torques();
+  for (int k = 1; k <= n + 200; ++k) {
+    const double x = std::min(1.0, double(k) / n), s = x * x * (3 - 2 * x);
+    driver.set_target(q0 + s * delta);
+    driver.run_cycle();
+    if (k > 1) worst_step = std::max(worst_step, (driver.commanded_torques() - previous).cwiseAbs().maxCoeff());
+    worst_error = std::max(worst_error, (driver.q() - driver.target()).cwiseAbs().maxCoeff());
+    previous = driver.commanded_torques();
+  }
+  std::printf("streamed path: largest torque step %.3f N*m per cycle, largest |q - target| %.5f rad\n", worst_step, worst_error);
+  EXPECT_LT(worst_step, 2.0);     // measured 0.2; the landing profile: 60+ (limit to limit)
+  EXPECT_LT(worst_error, 0.003);  // measured 0.0004; before: 0.03
+  EXPECT_TRUE(driver.at_target(1e-3)) << "the reference lands once the stream stops";
   rig.expect_every_torque_frame_within_limits(driver);
 }
 

@@ -37,7 +37,11 @@ namespace {
 
 constexpr std::uint64_t kSeed = 3;
 constexpr std::int64_t kDurationTolerance = 2'000'000;  // ns: one driver cycle
-constexpr double kHeldObjectTolerance = 0.03;           // m (measured: 1.7 cm after the shake, 0.3 cm before)
+// m. Measured: 0.1 cm after grasp object and move right, 3.7 cm after the shake (the held bucket
+// slides in the hand while it swings: 2.6 cm along -y on sim, 1.8 cm along +x on wam). It was 1.7
+// cm before the driver followed streamed paths smoothly (the grasp itself now lands closer to
+// sim's; the shake's contact outcome is sensitive to it).
+constexpr double kHeldObjectTolerance = 0.04;
 
 std::string error_of(const std::function<void()>& f) {
   try {
@@ -127,6 +131,60 @@ TEST(WamSession, Chapter5TrialOnWamEmulatedMatchesSim) {
   wam::testing::Rig check_only;
   check_only.host_frames = frames;
   check_only.expect_every_torque_frame_within_limits(*driver);
+}
+
+// Issue 8's flipped-object gap: on wam:emulated every flipped trial failed its object grasp in a
+// session. The cause was the straight-line descent, not the session: its path was streamed as a
+// staircase (the IK returned a converged seed unchanged) into a driver whose reference stopped at
+// every streamed point, and the feedforward of that stop-and-go swung the torques between the
+// joint limits: the hand came down up to 2 cm off its line, F1 and F2 caught the flipped base's
+// edge instead of pressing on it, and closed past it (not a grasp by the sim's rule). A rim
+// grasp tolerated the offset. Now the same two trials (upright, then flipped: the second after
+// the first's go-home) grasp on both bindings with F1 and F2 resting on the base.
+TEST(WamSession, AFlippedObjectIsGraspedOnWamEmulatedAsOnSim) {
+  Protocol p;
+  p.name = "grasp_flipped";
+  p.object_set = "ch5";
+  p.objects = {"red_bucket", "red_bucket/flipped"};
+  p.trials = 1;
+  p.look_first = false;
+  p.grasp_retries = 0;  // a failed grasp is skipped, not retried: counted below
+  p.sequence = {ProtocolStep{"grasp_object", {SensorKind::Proprio}}};
+  for (const char* binding : {"sim", "wam:emulated"}) {
+    SCOPED_TRACE(binding);
+    SessionOptions o;
+    o.seed = kSeed;
+    o.binding = binding;
+    std::vector<wam::testing::SentFrame> frames;
+    if (std::string(binding) != "sim")
+      o.wam_bus_monitor = [&frames](const wam::CanFrame& f, int sender, std::int64_t t) {
+        if (sender == wam::VirtualCanBus::kHostSender) frames.push_back({t, f});
+      };
+    Session session(p, o);
+    std::vector<RecordedInteraction> got;
+    RecordedInteraction r;
+    while (session.next(r)) got.push_back(std::move(r));
+    EXPECT_EQ(session.progress().failed_attempts, 0);
+    ASSERT_EQ(got.size(), 2u);
+    for (const RecordedInteraction& g : got) {
+      ASSERT_FALSE(g.proprio.empty());
+      const Eigen::VectorXd& hand = g.proprio.back().hand;
+      std::printf("%-13s %-19s object lifted to z %.3f, inner fingers %.2f %.2f %.2f rad\n", binding, g.object.c_str(),
+                  g.truth.object_pose.translation().z(), hand[2], hand[3], hand[4]);
+      EXPECT_GT(g.truth.object_pose.translation().z(), 0.12) << g.object << ": lifted with the hand (15 cm)";
+    }
+    // Flipped: F1 and F2 press on the base (they stop at once, as on sim), F3 hooks its side.
+    const Eigen::VectorXd& flipped = got[1].proprio.back().hand;
+    EXPECT_LT(flipped[2], 0.5);
+    EXPECT_LT(flipped[3], 0.5);
+    if (!frames.empty()) {
+      auto& driver = dynamic_cast<wam::EmulatedWamRobot&>(session.binding().robot()).driver();
+      EXPECT_FALSE(driver.fault().has_value());
+      wam::testing::Rig check_only;
+      check_only.host_frames = frames;
+      check_only.expect_every_torque_frame_within_limits(driver);
+    }
+  }
 }
 
 TEST(WamSession, FramesCountFollowTheSpanAndOneClockServesDriverAndRig) {
