@@ -20,8 +20,9 @@ struct GraspObjectOptions {
   // hand the learner the answer): the grasp point 1.5 cm inside the upper edge and 7 cm above it,
   // so the open fingertips (~8.5 cm below the grasp point) reach 1.5 cm down: over a rim, F1 and
   // F2 go inside the wall and F3 outside; over a flipped object's base, F1 and F2 press on it and
-  // F3 hooks the outside. In the sim this held 49 of the 50 shipped objects (not the flipped car
-  // trash can); the earlier 5 mm / 3.5 cm rim grasp failed on every flipped object.
+  // F3 hooks the outside. In the sim this holds every one of the 100 shipped objects
+  // (tests/hal/every_object_test.cc) given the width across the closing direction; the earlier
+  // 5 mm / 3.5 cm rim grasp failed on every flipped object.
   double rim_inset = 0.015;       // m: grasp point this far inside the upper edge
   double grasp_above_rim = 0.07;  // m: grasp point above the upper edge
   double approach_above = 0.15;  // m: start of the straight-line descent above the grasp point
@@ -29,7 +30,8 @@ struct GraspObjectOptions {
   double approach_s = 2.5, descend_s = 2.0, close_s = 1.0, lift_s = 2.0;
   double force_limit_n = 20.0;
 };
-// object_xy: centre; top_width_m: rim diameter (or side along y); height_m: rim height.
+// object_xy: centre; top_width_m: the upper end's width along y, the closing direction (rim
+// diameter, or a rectangular object's y side: hal::grasp_width); height_m: rim height.
 // grasped = Hand::grasp_succeeded() after the lift (the protocol repeats a failed trial).
 GraspResult grasp_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
                          const GraspObjectOptions& options = {});

@@ -227,4 +227,9 @@ ColourRange colour_range_for(float r, float g, float b) {
   return c;
 }
 
+double grasp_width(const sim::ObjectSpec& object) {
+  const Eigen::Vector2d& upper = object.pose == sim::Pose::Upright ? object.top : object.bottom;
+  return object.profile == sim::Profile::Round ? upper.x() : upper.y();
+}
+
 }  // namespace grounded::hal

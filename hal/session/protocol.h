@@ -79,4 +79,9 @@ Protocol load_shipped_protocol(const std::string& name);
 // saturation and the colour's brightness for greys, white and black.
 ColourRange colour_range_for(float r, float g, float b);
 
+// The experimenter's measure of an object's upper end across the hand's closing direction (the
+// world's y: grasp_object closes along -y on the right-hand wall), in metres: the rim of an upright
+// object, the base of a flipped one; a round object's diameter, a rectangular one's y side.
+double grasp_width(const sim::ObjectSpec& object);
+
 }  // namespace grounded::hal

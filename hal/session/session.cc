@@ -217,7 +217,7 @@ void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_
   } else if (b == "push") {
     push(*robot_, object_mark(), std::max(object.top.x(), object.bottom.x()), draw_push_direction(seed));
   } else if (b == "grasp_object") {
-    grasp_ok = grasp_object(*robot_, object_mark(), upper_width(object), object.height).grasped;
+    grasp_ok = grasp_object(*robot_, object_mark(), grasp_width(object), object.height).grasped;
   } else if (b == "move_right") {
     move_right(*robot_);
   } else if (b == "shake") {
