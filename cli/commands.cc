@@ -58,6 +58,9 @@ void Commands::add_to(CLI::App& app) {
   run_cmd->add_option("--record-streams", record_streams, "streams to record (default: all that can be)")
       ->delimiter(',');
   run_cmd->add_flag("--quiet", quiet, "no progress on stderr");
+  run_cmd->add_flag("--allow-divergence", allow_divergence,
+                    "with --hal replay:LOG: motion commands that differ from the recording (or a log without "
+                    "them) are a warning, not an error");
   run_cmd->add_option("--hal", hal,
                       "robot binding, overriding the graph's hal: section: sim (the simulation), wam:emulated (the "
                       "WAM driver over an emulated CAN bus, the simulation's arm and sensors), wam:IF (a real WAM "
@@ -83,6 +86,9 @@ void Commands::add_to(CLI::App& app) {
   replay_cmd->add_option("--out", out, "output folder (default runs/<graph>-<time>/)");
   replay_cmd->add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 256));
   replay_cmd->add_flag("--quiet", quiet, "no progress on stderr");
+  replay_cmd->add_flag("--allow-divergence", allow_divergence,
+                       "motion commands that differ from the recording (or a log without them) are a warning, not "
+                       "an error: the graph runs on the recorded streams");
   replay_cmd->callback([this] { run(true); });
 
   auto* validate_cmd = app.add_subcommand("validate", "check a graph file and report every error");
@@ -146,6 +152,7 @@ void Commands::run(bool replay) {
   req.record_streams = record_streams;
   if (replay) req.replay_path = log;
   else if (!hal.empty()) req.load.hal_binding = hal;  // the session nodes read it (Context::hal)
+  req.allow_divergence = allow_divergence;
   req.progress = !quiet && isatty(STDERR_FILENO) && !std::getenv("CI");
   req.command_line = command_line;
   req.interrupt = &g_interrupt;

@@ -34,6 +34,7 @@ struct Commands {
   std::string describe;
   bool json = false;
   bool quiet = false;
+  bool allow_divergence = false;  // replay: a command divergence is a warning
 
   void run(bool replay);
   void validate();

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "engine/record_log.h"
+#include "engine/replay_check.h"
 #include "engine/replay_source.h"
 #include "engine/version.h"
 
@@ -66,8 +67,52 @@ Expected<std::vector<int>> choose_recorded(const ValidatedGraph& g, const std::v
   return out;
 }
 
-// Reads a log and builds replay sources for every source node of the graph.
-Status prepare_replay(const std::string& log_path, const ValidatedGraph& g, RunOptions& options) {
+// Runs the replay check of a source node that has one; its outcome goes to `checks[node id]`.
+Status check_replayed_source(const ValidatedGraph& g, int n, const std::string& log_path, const LogReader& reader,
+                             const std::map<std::string, std::vector<Packet>>& recorded, bool allow_divergence,
+                             json& checks) {
+  const auto& node = g.nodes[size_t(n)];
+  const ReplayChecker* checker = find_replay_checker(node.type->contract.type());
+  if (!checker) return {};
+  ReplayCheckInput in;
+  in.graph = &g;
+  in.node = n;
+  in.log_path = log_path;
+  in.log_header = &reader.header();
+  in.log_truncated = reader.truncated();
+  in.truncated_at = reader.truncated_at_offset();
+  in.node_seed = node_seed(g.spec.seed, node.spec.id);
+  in.graph_dir = fs::path(g.spec.file).parent_path();
+  if (in.graph_dir.empty()) in.graph_dir = ".";
+  const auto& outs = node.type->contract.outputs();
+  for (size_t p = 0; p < outs.size(); ++p) {
+    const int s = node.output_streams[p];
+    if (s < 0) continue;
+    if (const auto it = recorded.find(g.streams[s].name); it != recorded.end()) in.recorded[outs[p].name] = it->second;
+  }
+  auto result = (*checker)(in);
+  if (!result) return Error(log_path + ": node '" + node.spec.id + "': " + result.error().message());
+  json entry = result->report;
+  entry["compared"] = result->compared;
+  entry["matched"] = result->matched;
+  entry["message"] = result->message;
+  checks[node.spec.id] = entry;
+  const std::string what = log_path + ": node '" + node.spec.id + "': " + result->message;
+  if (result->compared && result->matched) {
+    std::fprintf(stderr, "%s\n", what.c_str());
+    return {};
+  }
+  if (!allow_divergence)
+    return Error(what + (result->compared ? " (--allow-divergence replays the recorded streams anyway)"
+                                          : " (--allow-divergence replays the recorded streams without the comparison)"));
+  std::fprintf(stderr, "warning: %s (--allow-divergence: replaying the recorded streams)\n", what.c_str());
+  return {};
+}
+
+// Reads a log and builds replay sources for every source node of the graph; runs the replay
+// checks of the sources that have one.
+Status prepare_replay(const std::string& log_path, const ValidatedGraph& g, RunOptions& options, bool allow_divergence,
+                      json& checks) {
   auto reader = LogReader::open(log_path);
   if (!reader) return reader.error();
   const json& header = reader->header();
@@ -91,7 +136,8 @@ Status prepare_replay(const std::string& log_path, const ValidatedGraph& g, RunO
     std::fprintf(stderr, "warning: %s was cut at byte %llu (the recording process died); replaying the %llu whole records before it\n",
                  log_path.c_str(), (unsigned long long)reader->truncated_at_offset(),
                  (unsigned long long)reader->records_read());
-  for (const auto& node : g.nodes) {
+  for (size_t n = 0; n < g.nodes.size(); ++n) {
+    const auto& node = g.nodes[n];
     if (!node.type->contract.is_source()) continue;
     // Merge the source's recorded outputs back into one sequence ordered by
     // time (then port), which is the order the live source produced them in.
@@ -101,9 +147,17 @@ Status prepare_replay(const std::string& log_path, const ValidatedGraph& g, RunO
       const int s = node.output_streams[p];
       if (s < 0) continue;
       const auto it = recorded.find(g.streams[s].name);
+      const bool checked = find_replay_checker(node.type->contract.type()) != nullptr;
+      if (it == recorded.end() && checked && allow_divergence) {
+        // A log from before the node's checked output existed: its check will say so.
+        std::fprintf(stderr, "warning: %s holds no stream '%s' of node '%s' (--allow-divergence: replayed empty)\n",
+                     log_path.c_str(), g.streams[s].name.c_str(), node.spec.id.c_str());
+        continue;
+      }
       if (it == recorded.end())
         return Error("cannot replay source node '" + node.spec.id + "': stream '" + g.streams[s].name +
-                     "' is not in " + log_path + " (record it with --record-streams)");
+                     "' is not in " + log_path + " (record it with --record-streams" +
+                     (checked ? "; --allow-divergence replays the log without it" : "") + ")");
       for (const auto& pk : it->second) {
         if (pk.type().name != g.streams[s].type->name)
           return Error(log_path + ": stream '" + g.streams[s].name + "' holds " + pk.type().name + ", the graph expects " +
@@ -114,6 +168,7 @@ Status prepare_replay(const std::string& log_path, const ValidatedGraph& g, RunO
     std::stable_sort(packets.begin(), packets.end(),
                      [](const auto& a, const auto& b) { return a.second.timestamp() < b.second.timestamp(); });
     options.node_overrides[node.spec.id] = [packets] { return std::make_unique<detail::ReplaySourceNode>(packets); };
+    GROUNDED_RETURN_IF_ERROR(check_replayed_source(g, int(n), log_path, *reader, recorded, allow_divergence, checks));
   }
   return {};
 }
@@ -178,7 +233,9 @@ RunOutcome run_graph_file(const RunRequest& request) {
 
   std::optional<LogWriter> writer;
   std::vector<int> log_index(graph.streams.size(), -1);
-  if (request.replay_path) outcome.status = prepare_replay(*request.replay_path, graph, options);
+  json replay_checks = json::object();
+  if (request.replay_path)
+    outcome.status = prepare_replay(*request.replay_path, graph, options, request.allow_divergence, replay_checks);
   if (outcome.status && request.record_path) {
     auto chosen = choose_recorded(graph, request.record_streams);
     if (!chosen) {
@@ -228,7 +285,10 @@ RunOutcome run_graph_file(const RunRequest& request) {
                   {"threads", request.threads},
                   {"command_line", request.command_line},
                   {"node_time", timing}};
-  if (request.replay_path) provenance["replayed_from"] = *request.replay_path;
+  if (request.replay_path) {
+    provenance["replayed_from"] = *request.replay_path;
+    provenance["replay_commands"] = replay_checks;
+  }
   if (request.record_path) provenance["recorded_to"] = *request.record_path;
   outcome.results_json = {{"graph", graph.spec.name}, {"results", report.results}, {"provenance", provenance}};
   // The node named `summary` (an evaluation node that gathers a graph's headline figures) is

@@ -33,6 +33,11 @@ struct RunRequest {
   std::optional<std::string> record_path;
   std::vector<std::string> record_streams;  // empty: every stream whose type is serialisable
   std::optional<std::string> replay_path;   // sources replaced by this log
+  // On replay, a source node with a replay check (engine/replay_check.h: hal.Session compares
+  // the motion commands its behaviours issue with the recorded ones) that finds a divergence,
+  // or nothing to compare, fails the run before it starts; true makes that a warning (the
+  // replay then runs on the recorded streams). Either way provenance.replay_commands says.
+  bool allow_divergence = false;
   bool progress = false;
   std::vector<std::string> command_line;  // for provenance
   const std::atomic<bool>* interrupt = nullptr;  // RunOptions::interrupt

@@ -7,6 +7,7 @@ description: >
   one depth view per object categorises the 20 novel objects by sight alone.
 params:
   objects: []       # a subset of the object set for a quick run; [] = all of them
+  behaviour_params: []  # behaviour options other than the defaults, e.g. [shake.duration_s=3] (docs/hal.md)
   trials: 100        # pushes per object (thesis: 100)
   # px: moving when displaced more than this between two consecutive frames. The thesis's 10 px
   # belongs to its ZCam placement; the simulated ZCam sees 10 cm of push as ~35 px, and a push of
@@ -17,8 +18,8 @@ hal: {binding: sim}
 nodes:
   - id: session
     type: hal.Session
-    params: {protocol: ch4, trials: "${trials}", objects: "${objects}"}
-    outputs: {rgb: rgb, depth: depth, colours: colours, background: background, truth: truth, report: session, interaction_truth: interactions}
+    params: {protocol: ch4, trials: "${trials}", objects: "${objects}", behaviour_params: "${behaviour_params}"}
+    outputs: {rgb: rgb, depth: depth, colours: colours, background: background, truth: truth, report: session, interaction_truth: interactions, commands: commands}
 
   # --- what happened: outcome classes of the pushes -----------------------------------------
   - id: track
@@ -70,7 +71,7 @@ nodes:
   - id: novel_session
     type: hal.Session
     params: {protocol: ch4_novel}
-    outputs: {rgb: novel_rgb, depth: novel_depth, background: novel_background, truth: novel_truth}
+    outputs: {rgb: novel_rgb, depth: novel_depth, background: novel_background, truth: novel_truth, commands: novel_commands}
   - id: novel_crop
     type: vision.ObjectCrop
     params: {emit: first}

@@ -8,6 +8,7 @@ description: >
   view per object categorises the 30 novel objects by sight.
 params:
   objects: []       # a subset of the object set for a quick run; [] = all of them
+  behaviour_params: []  # behaviour options other than the defaults, e.g. [shake.duration_s=3] (docs/hal.md)
   trials: 100      # interactions per object and behaviour (thesis: 100)
   behaviours: [drop_block, grasp_object, move_right, shake, flip, drop_object]
   som_rows: 6
@@ -23,8 +24,8 @@ hal: {binding: sim}
 nodes:
   - id: session
     type: hal.Session
-    params: {protocol: ch5, trials: "${trials}", objects: "${objects}"}
-    outputs: {rgb: rgb, depth: depth, audio: audio, colours: colours, background: background, truth: truth, report: session, interaction_truth: interactions}
+    params: {protocol: ch5, trials: "${trials}", objects: "${objects}", behaviour_params: "${behaviour_params}"}
+    outputs: {rgb: rgb, depth: depth, audio: audio, colours: colours, background: background, truth: truth, report: session, interaction_truth: interactions, commands: commands}
 
   - foreach: {behaviour: "${behaviours}"}
     include: parts/ch5_audio_features.yaml
@@ -71,7 +72,7 @@ nodes:
   - id: novel_session
     type: hal.Session
     params: {protocol: ch5_novel}
-    outputs: {rgb: novel_rgb, depth: novel_depth, background: novel_background, truth: novel_truth}
+    outputs: {rgb: novel_rgb, depth: novel_depth, background: novel_background, truth: novel_truth, commands: novel_commands}
   - id: novel_crop
     type: vision.ObjectCrop
     params: {emit: first}

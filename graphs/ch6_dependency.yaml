@@ -8,6 +8,7 @@ description: >
   X-means categories.
 params:
   objects: []       # a subset of the object set for a quick run; [] = all of them
+  behaviour_params: []  # behaviour options other than the defaults, e.g. [shake.duration_s=3] (docs/hal.md)
   blocks: []        # a subset of the five blocks; [] = all of them
   trials: 1          # trials per object and block (thesis: 1, i.e. 5 per object)
   window: 45
@@ -16,8 +17,8 @@ hal: {binding: sim}
 nodes:
   - id: session
     type: hal.Session
-    params: {protocol: ch6, trials: "${trials}", objects: "${objects}", blocks: "${blocks}"}
-    outputs: {camera: camera, colours: colours, truth: truth, report: session, interaction_truth: interactions}
+    params: {protocol: ch6, trials: "${trials}", objects: "${objects}", blocks: "${blocks}", behaviour_params: "${behaviour_params}"}
+    outputs: {camera: camera, colours: colours, truth: truth, report: session, interaction_truth: interactions, commands: commands}
   - id: track
     type: vision.ColorBlobTracker
     params: {features: [{name: hand}, {name: block}, {name: object}]}

@@ -91,6 +91,10 @@ void Session::start(std::unique_ptr<SessionBinding> binding) {
     s.wam_bus_monitor = options_.wam_bus_monitor;
     binding = make_session_binding(options_.binding, s);
   }
+  if (options_.transcript) {
+    options_.transcript->context = {"", "", "start", -1, 0};
+    binding = make_recording_binding(std::move(binding), options_.transcript);
+  }
   binding_ = std::move(binding);
   robot_ = &binding_->robot();
   check_sensors();
@@ -172,6 +176,7 @@ bool Session::next(RecordedInteraction& out) {
 bool Session::run_trial(const TrialRef& t) {
   const auto& object = objects_[t.object].spec;
   trial_seed_ = mix(mix(mix(mix(options_.seed, t.object), t.block), t.trial), attempt_);
+  set_context(t, "reset");
   binding_->reset_trial(object, blocks_[t.block], trial_seed_);
   binding_->set_cameras_active(false);
   discard_buffers();
@@ -202,6 +207,8 @@ bool Session::run_trial(const TrialRef& t) {
 void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_t seed, bool& grasp_ok,
                        bool whole_trial_cameras) {
   const auto& object = objects_[t.object].spec;
+  set_context(t, step.behaviour);
+  const BehaviourParams& bp = options_.behaviours;
   const bool cameras = step.records(SensorKind::Rgbd) || step.records(SensorKind::Camera);
   binding_->set_cameras_active(cameras || whole_trial_cameras);
   // A recorded step starts from empty buffers; in a whole-trial recording they keep filling.
@@ -209,31 +216,39 @@ void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_
   const std::int64_t start = robot_->now_ns();
   const std::string& b = step.behaviour;
   if (b == "grasp_block") {
-    grasp_ok = grasp_block(*robot_, block_mark()).grasped;
+    grasp_ok = grasp_block(*robot_, block_mark(), bp.grasp_block).grasped;
   } else if (b == "position_above") {
-    position_above(*robot_, object_mark(), drop_points(protocol_.drop_points, object), PositionAboveOptions{.seed = seed});
+    PositionAboveOptions o = bp.position_above;
+    o.seed = seed;
+    position_above(*robot_, object_mark(), drop_points(protocol_.drop_points, object), o);
   } else if (b == "drop_block") {
-    drop_block(*robot_);
+    drop_block(*robot_, bp.drop_block);
   } else if (b == "push") {
-    push(*robot_, object_mark(), std::max(object.top.x(), object.bottom.x()), draw_push_direction(seed));
+    push(*robot_, object_mark(), std::max(object.top.x(), object.bottom.x()), draw_push_direction(seed), bp.push);
   } else if (b == "grasp_object") {
-    grasp_ok = grasp_object(*robot_, object_mark(), grasp_width(object), object.height).grasped;
+    grasp_ok = grasp_object(*robot_, object_mark(), grasp_width(object), object.height, bp.grasp_object).grasped;
   } else if (b == "move_right") {
-    move_right(*robot_);
+    move_right(*robot_, bp.move_right);
   } else if (b == "shake") {
-    shake(*robot_);
+    shake(*robot_, bp.shake);
   } else if (b == "flip") {
-    flip(*robot_);
+    flip(*robot_, bp.flip);
   } else if (b == "drop_object") {
-    drop_object(*robot_);
+    drop_object(*robot_, bp.drop_object);
   } else if (b == "wave") {
-    wave(*robot_);
+    wave(*robot_, bp.wave);
   } else if (b == "look") {
     robot_->wait(0.05);
   } else {
     throw std::invalid_argument("unknown behaviour '" + b + "'");
   }
   if (!step.record.empty()) pending_.push_back(collect(step, t, start));
+}
+
+void Session::set_context(const TrialRef& t, const std::string& behaviour) {
+  if (!options_.transcript) return;
+  options_.transcript->context = {objects_[t.object].spec.name, blocks_[t.block].name, behaviour,
+                                  t.block * std::int64_t(protocol_.trials) + t.trial, attempt_};
 }
 
 RecordedInteraction Session::collect(const ProtocolStep& step, const TrialRef& t, std::int64_t start_ns) {

@@ -33,7 +33,9 @@
 #include <vector>
 
 #include "hal/interfaces/sensors.h"
+#include "hal/session/behaviour_params.h"
 #include "hal/session/protocol.h"
+#include "hal/session/robot_transcript.h"
 #include "hal/session/session_binding.h"
 #include "sim/objects/object_spec.h"
 #include "sim/world/experimenter.h"
@@ -50,6 +52,10 @@ struct SessionOptions {
   std::string binding = "sim";     // "sim", "wam:emulated", "wam:IF" (make_session_binding)
   OperatorPrompt operator_prompt;  // wam:IF: how the operator is asked to set a trial up
   wam::VirtualCanBus::Monitor wam_bus_monitor;  // wam:emulated: sees every frame on the bus (tests)
+  BehaviourParams behaviours;      // the behaviours' options (defaults: the thesis's values)
+  // Set: every command given to the binding and every answer read from it is appended here,
+  // tagged with the trial and behaviour (robot_transcript.h); the binding sees the same calls.
+  RobotTranscript* transcript = nullptr;
 };
 
 struct InteractionTruth {           // evaluation only: never given to a learning node
@@ -109,6 +115,7 @@ class Session {
   void run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_t seed, bool& grasp_ok, bool whole_trial_cameras);
   RecordedInteraction collect(const ProtocolStep& step, const TrialRef& t, std::int64_t start_ns);
   void discard_buffers();
+  void set_context(const TrialRef& t, const std::string& behaviour);  // of options_.transcript
   void start(std::unique_ptr<SessionBinding> binding);
   void check_sensors() const;
 

@@ -1,19 +1,25 @@
 // hal.Session: runs a trial protocol on the robot and emits what its sensors recorded, one
 // behaviour (interaction) at a time, every packet tagged with the interaction's metadata.
 // The binding is the graph's `hal: {binding: ...}` (default sim), which `grounded run --hal`
-// overrides: sim, wam:emulated, wam:IF (hal/session/session_binding.h). On replay (`grounded
-// replay LOG` / `--hal replay:LOG`) the log stands in for this node.
+// overrides: sim, wam:emulated, wam:IF (hal/session/session_binding.h). Its `commands` output
+// carries the session's robot transcript (every motion command and what the robot answered), so
+// that `--record` keeps it. On replay (`grounded replay LOG` / `--hal replay:LOG`) the log stands
+// in for this node's streams, and session_replay_node.cc runs the protocol and behaviours again
+// on the `replay` robot binding to compare the commands with the recorded ones.
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/registry.h"
 #include "hal/session/session.h"
 #include "nodes/data/image.h"
+#include "nodes/robot/robot_commands.h"
+#include "nodes/robot/session_setup.h"
 #include "nodes/data/signals.h"
 #include "nodes/data/signals_node_util.h"
 #include "nodes/data/table.h"
@@ -91,6 +97,10 @@ class SessionNode : public Node {
                 "block_off_table at its end, from the simulation's ground truth (evaluation only; unknown on "
                 "a real robot)")
         .output("report", "Matrix", "at the end: one row trials, skipped_trials, failed_attempts, objects, simulated_s")
+        .output("commands", "RobotCommands",
+                "the session's robot transcript: every motion command the behaviours and the experimenter gave "
+                "(waits, joint and Cartesian targets, hand open/grasp, trial resets) and what the robot answered, "
+                "with trial, behaviour and session time; wire it so that --record keeps it for replay's comparison")
         .param_string("protocol", std::nullopt,
                       "a shipped protocol (ch4, ch5, ch5_novel, ...: graphs/protocols/<name>.yaml) or a protocol file")
         .param_list("objects", ParamKind::StringList, nlohmann::json::array(),
@@ -100,25 +110,23 @@ class SessionNode : public Node {
         .param_int("trials", -1, "interactions per object and block; -1: the protocol's", -1, 1e7)
         .param_int("seed", -1, "session seed; -1 derives it from the graph seed", -1, 9.0e18)
         .param_bool("noise", true, "sensor noise (depth, pixels, room noise)")
+        .param_list("behaviour_params", ParamKind::StringList, nlohmann::json::array(),
+                    "behaviour options that differ from the defaults, as behaviour.field=value (e.g. "
+                    "shake.duration_s=3, drop_block.settle_s=1); docs/hal.md lists the fields")
         .param_bool("progress", true, "print trials done, rate and time left on stderr");
   }
 
   Status open(Context& ctx) override {
     return data::guarded(ctx, "", [&]() -> Status {
-      const auto name = ctx.param<std::string>("protocol");
-      hal::Protocol p = hal::names_a_file(name) ? hal::load_protocol(ctx.input_path(name).string())
-                                                : hal::load_shipped_protocol(name);
-      // A subset given to the node is the node's param, not the protocol file's field.
-      const auto objects = ctx.param<std::vector<std::string>>("objects");
-      if (!objects.empty()) p.objects = objects, p.select_line = 0;
-      const auto blocks = ctx.param<std::vector<std::string>>("blocks");
-      if (!blocks.empty()) p.blocks = blocks, p.blocks_line = 0;
-      hal::SessionOptions o;
-      o.seed = data::seed_param(ctx);
-      o.trials = int(ctx.param<int64_t>("trials"));
-      o.sensor_noise = ctx.param<bool>("noise");
+      nlohmann::json params = nlohmann::json::object();
+      const Contract c = contract();  // kept: params() refers into it
+      for (const auto& spec : c.params()) params[spec.name] = ctx.param_json(spec.name);
+      SessionSetup setup = session_setup(params, [&](const std::string& f) { return ctx.input_path(f); }, ctx.seed());
+      hal::Protocol& p = setup.protocol;
+      hal::SessionOptions& o = setup.options;
       o.binding = binding_of(ctx);
       if (o.binding.rfind("wam:", 0) == 0 && o.binding != "wam:emulated") o.operator_prompt = terminal_prompt();
+      if (ctx.output_wired("commands")) o.transcript = &transcript_;
       session_ = std::make_unique<hal::Session>(std::move(p), o);
       started_ = std::chrono::steady_clock::now();
       return {};
@@ -141,12 +149,23 @@ class SessionNode : public Node {
     ctx.add_simulated_seconds(session_->progress().sim_seconds - sim_reported_);
     sim_reported_ = session_->progress().sim_seconds;
     if (!more) return finish(ctx);
+    emit_commands(ctx, r.start_ns);
     emit_interaction(ctx, r);
     show_progress(ctx, false);
     return {};
   }
 
  private:
+  // What the robot was told since the last chunk, stamped at the interaction's start (nullopt:
+  // the stream's next free time), which keeps the stream's timestamps increasing.
+  void emit_commands(Context& ctx, std::optional<Timestamp> at) {
+    if (transcript_.events.empty()) return;
+    RobotCommands chunk{std::move(transcript_.events)};
+    transcript_.events.clear();
+    if (at) ctx.emit_at("commands", std::move(chunk), *at);
+    else ctx.emit("commands", std::move(chunk));
+  }
+
   void emit_interaction(Context& ctx, hal::RecordedInteraction& r) {
     Metadata base;
     base.object = r.object;
@@ -206,6 +225,7 @@ class SessionNode : public Node {
     report.values << double(p.trials_done), double(p.skipped.size()), double(p.failed_attempts),
         double(session_->objects().size()), p.sim_seconds;
     ctx.emit("report", std::move(report));
+    emit_commands(ctx, std::nullopt);
     for (const auto& s : p.skipped) ctx.note("skipped after repeated failed grasps: " + s);
     show_progress(ctx, true);
     ctx.stop();
@@ -228,6 +248,7 @@ class SessionNode : public Node {
     ctx.note(line);
   }
 
+  hal::RobotTranscript transcript_;  // declared before session_, which records into it
   std::unique_ptr<hal::Session> session_;
   std::chrono::steady_clock::time_point started_;
   bool sent_background_ = false;

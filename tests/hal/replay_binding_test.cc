@@ -1,0 +1,121 @@
+// The `replay` binding (hal/session/robot_transcript.h): recording a session's transcript does
+// not change it; a replay on the recorded transcript and sensor samples collects the same
+// interactions (the samples served at their original timestamps) and the same commands; a
+// changed behaviour option is the first divergence, named.
+#include <gtest/gtest.h>
+
+#include "hal/session/robot_transcript.h"
+#include "hal/session/session.h"
+
+namespace grounded::hal {
+namespace {
+
+Protocol tiny() {
+  Protocol p;
+  p.name = "tiny";
+  p.object_set = "ch5";
+  p.objects = {"red_bucket"};
+  p.trials = 1;
+  p.look_first = false;
+  p.grasp_retries = 0;
+  p.sequence = {{"grasp_block"}, {"position_above"}, {"drop_block", {SensorKind::Audio, SensorKind::Proprio}}};
+  return p;
+}
+
+std::vector<RecordedInteraction> run_all(Session& s) {
+  std::vector<RecordedInteraction> out;
+  RecordedInteraction r;
+  while (s.next(r)) out.push_back(r);
+  return out;
+}
+
+void expect_same(const std::vector<RecordedInteraction>& a, const std::vector<RecordedInteraction>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].behaviour, b[i].behaviour);
+    EXPECT_EQ(a[i].start_ns, b[i].start_ns);
+    EXPECT_EQ(a[i].end_ns, b[i].end_ns);
+    EXPECT_EQ(a[i].audio.time_ns, b[i].audio.time_ns);
+    EXPECT_EQ(a[i].audio.samples, b[i].audio.samples);
+    ASSERT_EQ(a[i].proprio.size(), b[i].proprio.size());
+    for (std::size_t k = 0; k < a[i].proprio.size(); ++k) EXPECT_EQ(a[i].proprio[k].q, b[i].proprio[k].q);
+    EXPECT_EQ(a[i].truth.block_inside, b[i].truth.block_inside);
+  }
+}
+
+TEST(ReplayBinding, RecordingChangesNothingAndTheReplayCollectsTheSameInteractions) {
+  SessionOptions plain;
+  plain.seed = 7;
+  Session unrecorded(tiny(), plain);
+  const auto live = run_all(unrecorded);
+  ASSERT_EQ(live.size(), 1u);
+  ASSERT_FALSE(live[0].audio.samples.empty());
+
+  RobotTranscript transcript;
+  SessionOptions recording = plain;
+  recording.transcript = &transcript;
+  Session recorded(tiny(), recording);
+  expect_same(live, run_all(recorded));
+  ASSERT_GT(transcript.events.size(), 20u);
+  EXPECT_EQ(transcript.events.front().kind, RobotEventKind::Start);
+
+  // The recorded sensor samples, as the session node's streams carry them (each interaction's
+  // audio as one block, its proprioception stamped at its first sample).
+  ReplaySensorStreams sensors;
+  for (const auto& r : live) {
+    sensors.audio.push_back(r.audio);
+    for (auto p : r.proprio) sensors.proprio.push_back(p);
+  }
+  RobotTranscript now;
+  SessionOptions replaying = plain;
+  replaying.transcript = &now;
+  auto binding = make_replay_binding(transcript.events, sensors, &now);
+  SessionBinding* replay = binding.get();
+  Session replayed(tiny(), replaying, std::move(binding));
+  expect_same(live, run_all(replayed));
+  EXPECT_NO_THROW(finish_replay(*replay));
+  EXPECT_EQ(now.events, transcript.events) << "the replay issues the recorded commands and reads the recorded answers";
+  EXPECT_EQ(replayed.progress().sim_seconds, recorded.progress().sim_seconds);
+}
+
+TEST(ReplayBinding, AChangedBehaviourOptionIsTheFirstDivergence) {
+  RobotTranscript transcript;
+  SessionOptions o;
+  o.seed = 7;
+  o.transcript = &transcript;
+  Session recorded(tiny(), o);
+  run_all(recorded);
+
+  RobotTranscript now;
+  SessionOptions changed;
+  changed.seed = 7;
+  changed.transcript = &now;
+  changed.behaviours.grasp_block.lift_height = 0.28;
+  Session replayed(tiny(), changed, make_replay_binding(transcript.events, {}, &now));
+  try {
+    run_all(replayed);
+    FAIL() << "no divergence";
+  } catch (const ReplayDivergence& d) {
+    EXPECT_EQ(d.details().recorded.behaviour, "grasp_block");
+    EXPECT_EQ(d.details().recorded.object, "red_bucket");
+    EXPECT_EQ(d.details().field, "target.z");
+    EXPECT_NE(std::string(d.what()).find("solve_target target.z: recorded 0.3"), std::string::npos) << d.what();
+  }
+}
+
+TEST(ReplayBinding, BehaviourParamsAreCheckedByName) {
+  BehaviourParams p = behaviour_params({"shake.duration_s=3", "wave.times=2"});
+  EXPECT_EQ(p.shake.duration_s, 3.0);
+  EXPECT_EQ(p.wave.times, 2);
+  try {
+    set_behaviour_param(p, "shake.length=3");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown behaviour field 'shake.length' ("), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(set_behaviour_param(p, "shake.duration_s=fast"), std::invalid_argument);
+  EXPECT_THROW(set_behaviour_param(p, "wave.times=1.5"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace grounded::hal
