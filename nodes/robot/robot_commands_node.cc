@@ -21,41 +21,33 @@ void encode(ByteWriter& w, const RobotCommands& c) {
   }
 }
 
+namespace {
+template <class T, class U>
+Status read_into(Expected<T> value, U& out) {
+  if (!value) return value.error();
+  out = std::move(*value);
+  return {};
+}
+}  // namespace
+
 Status decode(ByteReader& r, RobotCommands& c) {
-  auto n = r.read_u64();
-  if (!n) return n.error();
+  uint64_t n = 0;
+  GROUNDED_RETURN_IF_ERROR(read_into(r.read_u64(), n));
   // Each event takes at least 53 bytes: a corrupt count cannot make us reserve more than the payload holds.
-  if (*n > r.remaining() / 53) return Error("RobotCommands: " + std::to_string(*n) + " events cannot fit in " +
-                                            std::to_string(r.remaining()) + " bytes");
-  c.events.resize(size_t(*n));
+  if (n > r.remaining() / 53) return r.error_here("RobotCommands event count larger than the payload");
+  c.events.resize(size_t(n));
   for (auto& e : c.events) {
-    auto kind = r.read_u8();
-    if (!kind) return kind.error();
-    if (*kind >= hal::kRobotEventKinds) return Error("RobotCommands: unknown event kind " + std::to_string(*kind));
-    e.kind = static_cast<hal::RobotEventKind>(*kind);
-    auto time = r.read_i64();
-    if (!time) return time.error();
-    e.time_ns = *time;
-    for (std::string* s : {&e.object, &e.block, &e.behaviour}) {
-      auto v = r.read_string();
-      if (!v) return v.error();
-      *s = std::move(*v);
-    }
-    auto trial = r.read_i64();
-    if (!trial) return trial.error();
-    e.trial = *trial;
-    auto attempt = r.read_i32();
-    if (!attempt) return attempt.error();
-    e.attempt = *attempt;
-    auto text = r.read_string();
-    if (!text) return text.error();
-    e.text = std::move(*text);
-    auto args = r.read_vector<double>();
-    if (!args) return args.error();
-    e.args = std::move(*args);
-    auto answer = r.read_vector<double>();
-    if (!answer) return answer.error();
-    e.answer = std::move(*answer);
+    uint8_t kind = 0;
+    GROUNDED_RETURN_IF_ERROR(read_into(r.read_u8(), kind));
+    if (kind >= hal::kRobotEventKinds) return r.error_here("RobotCommands: unknown event kind " + std::to_string(kind));
+    e.kind = static_cast<hal::RobotEventKind>(kind);
+    GROUNDED_RETURN_IF_ERROR(read_into(r.read_i64(), e.time_ns));
+    for (std::string* s : {&e.object, &e.block, &e.behaviour}) GROUNDED_RETURN_IF_ERROR(read_into(r.read_string(), *s));
+    GROUNDED_RETURN_IF_ERROR(read_into(r.read_i64(), e.trial));
+    GROUNDED_RETURN_IF_ERROR(read_into(r.read_i32(), e.attempt));
+    GROUNDED_RETURN_IF_ERROR(read_into(r.read_string(), e.text));
+    GROUNDED_RETURN_IF_ERROR(read_into(r.read_vector<double>(), e.args));
+    GROUNDED_RETURN_IF_ERROR(read_into(r.read_vector<double>(), e.answer));
   }
   return {};
 }
