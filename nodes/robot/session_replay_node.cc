@@ -2,7 +2,9 @@
 // session's protocol and behaviours run again, with G's params, against the `replay` robot
 // binding (hal/session/robot_transcript.h): it answers every query with the recorded answer,
 // serves the recorded sensor streams at their original timestamps and compares every motion
-// command with the recorded one. The graph itself then runs on the recorded streams.
+// command with the recorded one, and each interaction the replayed session collects from those
+// streams with what the recording's session emitted (its `interaction` marker: span, frame and
+// sample counts; else its start). The graph itself then runs on the recorded streams.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -84,6 +86,39 @@ std::string changed_params(const ReplayCheckInput& in) {
   return out;
 }
 
+// What the session node emitted of interaction i, as its `interaction` marker (else its
+// `colours`, one per interaction at its start) recorded it, against what the replayed session
+// collected from the replay robot's sensors: "" when they agree.
+std::string compare_interaction(const ReplayCheckInput& in, std::size_t i, const hal::RecordedInteraction& r) {
+  const std::vector<Packet>* marks = recorded(in, "interaction");
+  const std::vector<Packet>* colours = recorded(in, "colours");
+  const std::vector<Packet>* list = marks ? marks : colours;
+  if (!list) return "";
+  const std::string what = "interaction " + std::to_string(i + 1) + " (" + r.object + "/" + std::to_string(r.trial) +
+                           "/" + r.behaviour + ")";
+  if (i >= list->size()) return what + " is not in the recording";
+  const Packet& p = (*list)[i];
+  const Metadata& m = p.meta();
+  if (m.object != r.object || m.trial != r.trial || m.behaviour != r.behaviour)
+    return what + ": the recording's is " + m.object + "/" + std::to_string(m.trial) + "/" + m.behaviour;
+  if (!marks) return p.timestamp() == r.start_ns ? "" : what + " starts at another time than the recording's";
+  const auto& v = p.get<data::Table>().values;
+  const double now[] = {double(r.start_ns) * 1e-9, double(r.end_ns) * 1e-9, double(r.trial), double(r.attempt),
+                        double(r.rgbd.size()), double(r.camera.size()), double(r.audio.samples.size())};
+  static const char* names[] = {"start_s", "end_s", "trial", "attempt", "rgbd_frames", "camera_frames", "audio_samples"};
+  for (Eigen::Index c = 0; c < 7 && c < v.cols(); ++c)
+    if (v(0, c) != now[c])
+      return what + ": " + names[c] + " recorded " + std::to_string(v(0, c)) + ", replayed " + std::to_string(now[c]);
+  return "";
+}
+
+std::string compare_count(const ReplayCheckInput& in, std::size_t interactions) {
+  const std::vector<Packet>* list = recorded(in, "interaction") ? recorded(in, "interaction") : recorded(in, "colours");
+  if (!list || list->size() == interactions) return "";
+  return "the replay collected " + std::to_string(interactions) + " interactions, the recording has " +
+         std::to_string(list->size());
+}
+
 json event_json(const hal::RobotEvent& e) {
   return {{"command", hal::robot_event_name(e.kind)}, {"object", e.object}, {"block", e.block}, {"trial", e.trial},
           {"attempt", e.attempt}, {"behaviour", e.behaviour}, {"session_time_s", double(e.time_ns) * 1e-9}};
@@ -117,8 +152,18 @@ Expected<ReplayCheckResult> check_session(const ReplayCheckInput& in) {
     hal::Session session(std::move(setup.protocol), std::move(setup.options), std::move(binding));
     hal::RecordedInteraction r;
     std::size_t interactions = 0;
-    while (session.next(r)) ++interactions;
-    hal::finish_replay(*replay);
+    std::string mismatch;
+    while (session.next(r) && mismatch.empty()) mismatch = compare_interaction(in, interactions++, r);
+    if (mismatch.empty()) hal::finish_replay(*replay);
+    if (mismatch.empty()) mismatch = compare_count(in, interactions);
+    if (!mismatch.empty()) {
+      out.compared = true;
+      out.message = "the replayed session's interactions differ from the recording's: " + mismatch;
+      if (in.log_truncated)
+        out.message += "; the log was cut at byte " + std::to_string(in.truncated_at) + " (the recording process died)";
+      out.report = {{"recorded_commands", recorded_commands}, {"interaction", mismatch}};
+      return out;
+    }
     std::size_t commands = 0;
     for (const auto& e : now.events) commands += hal::is_command(e.kind) ? 1 : 0;
     out.compared = out.matched = true;

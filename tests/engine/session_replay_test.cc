@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "engine/graph_runner.h"
+#include "engine/record_log.h"
 
 namespace grounded {
 namespace {
@@ -140,6 +141,39 @@ TEST_F(SessionReplay, ADamagedLogIsAClearErrorNamingTheFile) {
   const RunOutcome c = run("cut", {}, {}, cut.string());
   ASSERT_FALSE(c.ok());
   EXPECT_NE(text_of(c).find(cut.string()), std::string::npos) << text_of(c);
+
+  // A two-trial session killed during its second trial: the replay of its whole records runs
+  // the second trial past the end of the recording, and says where the log was cut.
+  const std::string two = (dir() / "two.log").string();
+  ASSERT_TRUE(run("rec-two", {{"trials", "2"}}, two).ok());
+  uint64_t second_chunk = 0;
+  {
+    auto reader = LogReader::open(two);
+    ASSERT_TRUE(reader) << reader.error().to_string();
+    const auto& streams = reader->header()["streams"];
+    int chunks = 0;
+    while (true) {
+      auto rec = reader->next();
+      ASSERT_TRUE(rec) << rec.error().to_string();
+      if (!rec->has_value()) break;
+      if (streams[(*rec)->stream]["name"] == "commands" && ++chunks == 2) second_chunk = reader->last_record_offset();
+    }
+    ASSERT_GT(second_chunk, 0u) << "the second trial's commands are a chunk of their own";
+  }
+  fs::resize_file(two, second_chunk + 20);
+  // Without the flag the streams the session emits at its end are missing, named.
+  const RunOutcome t = run("two-cut", {{"trials", "2"}}, {}, two);
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(text_of(t).find("stream 'interactions' is not in " + two), std::string::npos) << text_of(t);
+  // With it the whole records replay, and provenance says where the comparison stopped and why.
+  const RunOutcome a = run("two-cut-allowed", {{"trials", "2"}}, {}, two, true);
+  const auto& check = a.results_json["provenance"]["replay_commands"]["session"];
+  ASSERT_TRUE(check.is_object()) << a.results_json.dump(1) << text_of(a);
+  EXPECT_FALSE(check["matched"].get<bool>());
+  const std::string m = check["message"].get<std::string>();
+  for (const std::string& part : std::vector<std::string>{"the replay issued reset_trial (trial 1 of red_bucket",
+                                                          "the log was cut at byte " + std::to_string(second_chunk)})
+    EXPECT_NE(m.find(part), std::string::npos) << part << "\n" << m;
 
   // One flipped byte in the middle of a frame: the reader names the file and the frame's offset.
   const fs::path bad = dir() / "corrupt.log";
