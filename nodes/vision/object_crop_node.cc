@@ -1,5 +1,10 @@
 // vision.ObjectCrop: the visual model's 30x30 depth image of the object
-// (nodes/vision/object_crop.h) as a Matrix row of size^2 values.
+// (nodes/vision/object_crop.h) as a Matrix row of size^2 values: metres, or (depth_units: grey)
+// the ZCam's 8-bit depth image, whose grey level falls linearly from 255 at the near end of its
+// depth window to 0 at the far end (and for a missing reading), as the thesis's chapter-4 inputs
+// ("the 320x240 ZCam depth images were scaled down to 30x30", Fig. 4.4) were.
+#include <algorithm>
+
 #include "engine/registry.h"
 #include "nodes/data/image.h"
 #include "nodes/data/signals.h"
@@ -21,7 +26,8 @@ class ObjectCropNode : public Node {
         .optional_input("background", "Image",
                         "background frames (an empty table); the latest one is used. Unwired: the first colour "
                         "frame of the stream is the background")
-        .output("crop", "Matrix", "one row of size^2 depth values (metres, row-major), row named <object>/<trial>")
+        .output("crop", "Matrix",
+                "one row of size^2 depth values (metres, or grey levels: depth_units), row-major, named <object>/<trial>")
         .output("depth_crop", "DepthImage", "the same crop as a size x size depth image")
         .output("colour_crop", "Image",
                 "the colour frame under the box, 'margin' px wider on each side (clipped to the frame), at full "
@@ -31,7 +37,12 @@ class ObjectCropNode : public Node {
         .param_int("size", 30, "output side in pixels", 1, 1024)
         .param_enum("emit", {"every", "first"}, "every",
                     "every: a crop for every frame with a foreground; first: only the first per interaction")
-        .param_int("margin", 8, "colour_crop only: pixels added around the box on each side", 0, 10000);
+        .param_int("margin", 8, "colour_crop only: pixels added around the box on each side", 0, 10000)
+        .param_enum("depth_units", {"metres", "grey"}, "metres",
+                    "crop values: metres (0 = missing), or the ZCam's 8-bit depth image: 255 at near_m falling "
+                    "linearly to 0 at far_m and beyond, 0 for a missing reading")
+        .param_float("near_m", 0.5, "depth_units grey: the near end of the depth window (m)", 0.0)
+        .param_float("far_m", 1.5, "depth_units grey: the far end of the depth window (m)", 0.0);
   }
 
   Status open(Context& ctx) override {
@@ -39,6 +50,11 @@ class ObjectCropNode : public Node {
     options_.min_area = ctx.param<int>("min_area");
     options_.size = ctx.param<int>("size");
     first_only_ = ctx.param<std::string>("emit") == "first";
+    grey_ = ctx.param<std::string>("depth_units") == "grey";
+    near_ = ctx.param<double>("near_m");
+    far_ = ctx.param<double>("far_m");
+    if (grey_ && !(far_ > near_))
+      return node_error(ctx, "far_m (" + std::to_string(far_) + ") must be beyond near_m (" + std::to_string(near_) + ")");
     return {};
   }
 
@@ -69,6 +85,12 @@ class ObjectCropNode : public Node {
       done_ = true;
       data::Table row;
       row.values = flatten_crop(crop->depth);
+      if (grey_) {
+        for (Eigen::Index i = 0; i < row.values.size(); ++i) {
+          const double d = row.values.data()[i];
+          row.values.data()[i] = d > 0 ? std::clamp(255.0 * (far_ - d) / (far_ - near_), 0.0, 255.0) : 0.0;
+        }
+      }
       row.rows = {data::item_name(*split_.meta(), count_++)};
       ctx.emit("crop", std::move(row));
       if (ctx.output_wired("depth_crop")) ctx.emit("depth_crop", data::DepthImage{crop->depth});
@@ -90,7 +112,8 @@ class ObjectCropNode : public Node {
 
  private:
   ObjectCropOptions options_;
-  bool first_only_ = false, done_ = false;
+  bool first_only_ = false, done_ = false, grey_ = false;
+  double near_ = 0.5, far_ = 1.5;
   cv::Mat background_;
   InteractionSplitter split_;
   size_t count_ = 0, empty_ = 0, skipped_ = 0;
