@@ -194,13 +194,35 @@ Protocol load_protocol(const std::string& path) {
 
 Protocol load_shipped_protocol(const std::string& name) { return load_protocol(sim::sim_data_path("protocols/" + name + ".yaml")); }
 
+namespace {
+// The camera writes sRGB, which lifts dark channels and so lowers saturation (the teal table,
+// linear saturation 0.8, images at about 0.5): colours are judged as the camera shows them.
+double to_srgb(float c) {
+  const double x = std::clamp(static_cast<double>(c), 0.0, 1.0);
+  return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
+}
+}  // namespace
+
+CameraHsv camera_hsv(float r, float g, float b, float light) {
+  const double R = to_srgb(r * light), G = to_srgb(g * light), B = to_srgb(b * light);
+  const double mx = std::max({R, G, B}), mn = std::min({R, G, B});
+  double h = 0;  // degrees
+  if (mx > mn) {
+    if (mx == R) h = 60.0 * std::fmod((G - B) / (mx - mn) + 6.0, 6.0);
+    else if (mx == G) h = 60.0 * ((B - R) / (mx - mn) + 2.0);
+    else h = 60.0 * ((R - G) / (mx - mn) + 4.0);
+  }
+  auto byte = [](double x) { return std::clamp(static_cast<int>(std::lround(x * 255.0)), 0, 255); };
+  return {static_cast<int>(std::lround(h / 2.0)) % 180, byte(mx > 0 ? (mx - mn) / mx : 0.0), byte(mx)};
+}
+
+bool contains(const ColourRange& range, const CameraHsv& c) {
+  const bool hue = range.h_min <= range.h_max ? (c.h >= range.h_min && c.h <= range.h_max)
+                                              : (c.h >= range.h_min || c.h <= range.h_max);  // wraps past 179
+  return hue && c.s >= range.s_min && c.s <= range.s_max && c.v >= range.v_min && c.v <= range.v_max;
+}
+
 ColourRange colour_range_for(float r, float g, float b) {
-  // The camera writes sRGB, which lifts dark channels and so lowers saturation (the teal table,
-  // linear saturation 0.8, images at about 0.5): judge the colour as the camera shows it.
-  auto to_srgb = [](float c) {
-    const double x = std::clamp(static_cast<double>(c), 0.0, 1.0);
-    return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
-  };
   const double R = to_srgb(r), G = to_srgb(g), B = to_srgb(b);
   const double mx = std::max({R, G, B}), mn = std::min({R, G, B});
   const double v = mx, s = mx > 0 ? (mx - mn) / mx : 0.0;

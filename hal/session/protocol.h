@@ -79,6 +79,14 @@ Protocol load_shipped_protocol(const std::string& name);
 // saturation and the colour's brightness for greys, white and black.
 ColourRange colour_range_for(float r, float g, float b);
 
+// How the camera shows a surface of linear albedo (r, g, b) lit at `light` times full light: its
+// sRGB colour in OpenCV's HSV units (H 0..179, S and V 0..255), as the tracker's masks judge it.
+struct CameraHsv {
+  int h = 0, s = 0, v = 0;
+};
+CameraHsv camera_hsv(float r, float g, float b, float light = 1.0f);
+bool contains(const ColourRange& range, const CameraHsv& colour);
+
 // The experimenter's measure of an object's upper end across the hand's closing direction (the
 // world's y: grasp_object closes along -y on the right-hand wall), in metres: the rim of an upright
 // object, the base of a flipped one; a round object's diameter, a rectangular one's y side.

@@ -48,13 +48,15 @@ Eigen::Isometry3d along_y(double x, double y, double z) {
 }
 
 // Marker colours, as a lab would paint a robot that tracks objects by colour. The hand, fingers
-// included, is magenta (chapter 6 tracks it; no object has that hue). The links and the torso
+// included, is magenta (about 328 degrees in sRGB; chapter 6 tracks it): at least 21 degrees from
+// every object and block it is filmed with, so no tracked range takes in another's pixels under any
+// lighting (tests/hal/colour_separation_test.cc). The links and the torso
 // are violet: a hue (about 252 degrees as the camera shows it) between the blue block's and the
 // purple objects', saturated enough (0.45 in sRGB) that no grey range accepts it, so neither the
 // grey metal cans, the white styrofoam bucket nor the black bed riser share a colour with the
 // robot (white links and black finger pads made the colour tracker follow the arm instead of a
 // grey can, the fingers instead of a black riser).
-const Eigen::Vector3f kLinkColour{0.28f, 0.20f, 0.75f}, kHandColour{0.85f, 0.15f, 0.60f};
+const Eigen::Vector3f kLinkColour{0.28f, 0.20f, 0.75f}, kHandColour{0.85f, 0.11f, 0.41f};
 const Eigen::Vector3f kFingerColour = kHandColour;
 const Eigen::Vector3f kTorsoColour{0.14f, 0.10f, 0.40f};
 
