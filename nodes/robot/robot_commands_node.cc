@@ -55,7 +55,10 @@ Status decode(ByteReader& r, RobotCommands& c) {
 }  // namespace grounded::robot
 
 GROUNDED_REGISTER_TYPE(grounded::robot::RobotCommands, "RobotCommands", [](grounded::PayloadType& t) {
-  t.doc = "a chunk of a robot session's transcript: motion commands and the answers read back (hal.Session)";
+  t.doc = "a chunk of a robot session's transcript: motion commands and the answers read back (hal.Session); "
+          "holds the simulation's ground truth, so only eval.* nodes may read it";
+  // The binding's `truth` answers (block inside, object pose) are in it: no learning node may see them.
+  t.ground_truth = true;
   t.to_json = [](const void* p) {
     const auto& c = *static_cast<const grounded::robot::RobotCommands*>(p);
     size_t commands = 0;
