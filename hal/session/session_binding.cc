@@ -134,7 +134,9 @@ class RobotOnlyBinding : public SessionBinding {
 
 }  // namespace
 
-std::string valid_session_bindings() { return "sim, wam:emulated, wam:<CAN interface> (e.g. wam:can0)"; }
+std::string valid_session_bindings() {
+  return "sim, wam:emulated, wam:<CAN interface> (e.g. wam:can0), wam:udp:127.0.0.1:PORT (a grounded-wam-emulator process)";
+}
 
 std::unique_ptr<SessionBinding> make_session_binding(const std::string& name, const SessionBindingSettings& settings) {
   if (name == "sim" || name == "wam:emulated") return std::make_unique<SimulatedBinding>(name, settings);

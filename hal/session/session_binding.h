@@ -10,6 +10,8 @@
 //                   bus), no ground truth. Setting a trial up is the operator's job: the binding
 //                   asks through an OperatorPrompt (place the object and the block at their
 //                   marks, then confirm); without one it refuses with a "not supported yet" error.
+//   "wam:udp:127.0.0.1:PORT"  the same over CAN-over-UDP to a grounded-wam-emulator process (the
+//                   emulated WAM in a second process, wall clock): a robot without a world, as wam:IF.
 //
 // Before the experimenter sets a trial up on a wam binding, the arm goes to its ready pose
 // through the driver and the hand opens (a WAM cannot be put back by hand as the sim's
@@ -80,7 +82,7 @@ class SessionBinding {
   std::string name_;
 };
 
-// The bindings a session accepts, for messages: "sim, wam:emulated, wam:<CAN interface> (e.g. wam:can0)".
+// The bindings a session accepts, for messages: "sim, wam:emulated, wam:<CAN interface> (e.g. wam:can0), wam:udp:...".
 std::string valid_session_bindings();
 // Throws std::invalid_argument naming `name` and the valid ones for an unknown binding (also for
 // "replay:LOG", which replaces the session node by a log and is chosen with `--hal replay:LOG`);

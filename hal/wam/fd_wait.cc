@@ -1,6 +1,9 @@
 #include "hal/wam/fd_wait.h"
 
 #include <poll.h>
+#include <time.h>
+
+#include <algorithm>
 
 #include <cerrno>
 #include <chrono>
@@ -16,10 +19,11 @@ std::int64_t steady_now_ns() {
 
 bool wait_readable(int fd, std::int64_t deadline_ns, const std::string& who) {
   for (;;) {
-    const std::int64_t left = deadline_ns - steady_now_ns();
+    const std::int64_t left = std::max<std::int64_t>(0, deadline_ns - steady_now_ns());
     pollfd p{fd, POLLIN, 0};
-    // Round the wait up to whole milliseconds (poll's unit); a zero wait still polls once.
-    const int r = ::poll(&p, 1, left <= 0 ? 0 : static_cast<int>((left + 999999) / 1000000));
+    // Nanosecond timeout (ppoll): a 2 ms cycle cannot wait in poll's whole milliseconds.
+    const timespec timeout{static_cast<time_t>(left / 1'000'000'000), static_cast<long>(left % 1'000'000'000)};
+    const int r = ::ppoll(&p, 1, &timeout, nullptr);
     if (r < 0) {
       if (errno == EINTR) continue;
       throw CanBusError(who + ": poll failed: " + std::strerror(errno));

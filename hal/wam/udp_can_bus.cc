@@ -26,7 +26,7 @@ sockaddr_in loopback(int port) {
 }
 }  // namespace
 
-UdpCanBus::UdpCanBus(UdpCanBusOptions options) : remote_port_(options.remote_port) {
+UdpCanBus::UdpCanBus(UdpCanBusOptions options) : remote_port_(options.remote_port), learn_remote_(options.learn_remote) {
   check_port(options.local_port, "local_port");
   check_port(options.remote_port, "remote_port");
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
@@ -62,23 +62,30 @@ void UdpCanBus::send(const CanFrame& f) {
   std::uint8_t buf[16];
   serialize_frame(f, buf);
   const sockaddr_in to = loopback(remote_port_);
-  if (::sendto(fd_, buf, sizeof buf, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to) != 16)
-    throw CanBusError(describe() + ": sendto failed: " + std::strerror(errno));
+  if (::sendto(fd_, buf, sizeof buf, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to) != 16) {
+    // Nobody listening on loopback (ECONNREFUSED from an earlier datagram): the peer is gone,
+    // which the receiving side's deadlines report; a datagram lost is a frame lost.
+    if (errno != ECONNREFUSED) throw CanBusError(describe() + ": sendto failed: " + std::strerror(errno));
+  }
+  if (monitor_) monitor_(f, now_ns());
 }
 
 std::optional<CanFrame> UdpCanBus::receive(std::int64_t deadline_ns) {
   for (;;) {
     if (!wait_readable(fd_, deadline_ns, describe())) return std::nullopt;
     std::uint8_t buf[32];
-    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+    sockaddr_in from{};
+    socklen_t from_len = sizeof from;
+    const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &from_len);
     if (n < 0) {
-      if (errno == EINTR || errno == EAGAIN) continue;
+      if (errno == EINTR || errno == EAGAIN || errno == ECONNREFUSED) continue;
       throw CanBusError(describe() + ": recv failed: " + std::strerror(errno));
     }
     if (n != 16) {
       ++malformed_;
       continue;
     }
+    if (learn_remote_ && from_len >= sizeof from && from.sin_family == AF_INET) remote_port_ = ntohs(from.sin_port);
     try {
       return deserialize_frame(buf);
     } catch (const std::invalid_argument&) {

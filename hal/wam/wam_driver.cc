@@ -272,9 +272,14 @@ void WamDriver::read_positions(bool first) {
   }
   collecting_ = false;
   for (int id = 1; id <= 7; ++id)
-    if (!counts_[id])
+    if (!counts_[id]) {
+      std::string answered;
+      for (int k = 1; k <= 7; ++k)
+        if (counts_[k]) answered += " " + std::to_string(k);
       fail("puck " + std::to_string(id) + " (joint motor " + std::to_string(id) + ") did not answer the position request of cycle " +
-           std::to_string(cycles_) + " within " + ms(options_.reply_timeout_ns));
+           std::to_string(cycles_) + " within " + ms(options_.reply_timeout_ns) + " (answered:" + (answered.empty() ? " none" : answered) +
+           ")");
+    }
   Vector7d c;
   for (int id = 1; id <= 7; ++id) c[id - 1] = *counts_[id];
   const Vector7d q = transmission_.joints_from_counts(c);
@@ -472,9 +477,25 @@ void WamDriver::command_torques(const Vector7d& tau) {
   torque_command_ = tau;
 }
 
+bool WamDriver::reference_at_target() const {
+  return !torque_command_ && (reference_ - target_).cwiseAbs().maxCoeff() < 1e-12 && reference_velocity_.isZero();
+}
+
 bool WamDriver::at_target(double tolerance) const {
-  if (torque_command_) return false;
-  return (reference_ - target_).cwiseAbs().maxCoeff() < 1e-12 && reference_velocity_.isZero() && (q_ - target_).cwiseAbs().maxCoeff() <= tolerance;
+  return reference_at_target() && (q_ - target_).cwiseAbs().maxCoeff() <= tolerance;
+}
+
+void WamDriver::command_safe(const std::string& why) noexcept {
+  try {
+    fail(why);
+  } catch (...) {
+  }
+}
+
+void WamDriver::align_first_cycle() {
+  check_fault();
+  if (!started_ || cycles_ > 0) throw std::logic_error("WamDriver::align_first_cycle: only after start() and before the first cycle");
+  next_cycle_ = bus_.now_ns() + period_ns_;
 }
 
 void WamDriver::estop(const std::string& why) {

@@ -101,6 +101,12 @@ class WamDriver {
   void set_target(const Vector7d& q);
   void command_torques(const Vector7d& tau);  // torque mode: tau + gravity compensation, until the next move
   void estop(const std::string& why);
+  // Commands the arm safe (zero torques, pucks idle) and latches `why` as the fault, without
+  // throwing: a host shutting down. Later calls throw WamFault as after any fault.
+  void command_safe(const std::string& why) noexcept;
+  // Re-times the first cycle one period from now: for a cycle thread that takes over after
+  // start() (logic_error once a cycle has run; the missed-cycle watchdog applies from then on).
+  void align_first_cycle();
   void hand_open();
   void hand_close(double force_limit_n);
   void hand_initialize();
@@ -112,6 +118,9 @@ class WamDriver {
   const Vector7d& target() const { return target_; }
   const Vector7d& reference() const { return reference_; }  // where the PD pulls this cycle
   bool at_target(double tolerance) const;
+  // The reference has arrived at the target and stopped (not in torque mode): at_target() less
+  // the measured tolerance.
+  bool reference_at_target() const;
   int safety_mode() const { return safety_mode_; }
   bool active() const { return safety_mode_ == 2; }
   const HandState& hand() const { return hand_; }

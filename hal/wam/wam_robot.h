@@ -12,9 +12,24 @@
 // Proprioception: one sample per cycle. No cameras or microphone (nullptr): the WAM's own bus
 // carries none.
 //
-// Clock: now_ns() = bus clock - the time start-up finished. wait() runs driver cycles; a driver
-// fault surfaces as WamFault from wait() (and every later command), the arm already commanded
-// safe. Not thread-safe.
+// Clock: now_ns() = bus clock - the time start-up finished. A driver fault surfaces as WamFault
+// from wait() (and every later command), the arm already commanded safe.
+//
+// Who runs the 500 Hz cycle:
+//   - stepped (default; wam:emulated): wait() runs the driver's cycles on the caller's thread, on
+//     the virtual bus's simulated clock: deterministic, bit-identical for a seed;
+//   - threaded (`threaded_cycle`; the wall-clock buses, UDP and SocketCAN): a dedicated thread
+//     sleeps to absolute CLOCK_MONOTONIC deadlines (clock_nanosleep), one every period, under
+//     SCHED_FIFO where permitted (else one warning line on stderr), whatever the caller does.
+//     The HAL side never touches the driver: its commands go into a mutex-protected queue that the
+//     thread applies at the start of the next cycle (straight-line paths are re-solved there,
+//     cycle by cycle), and it reads the snapshot the thread publishes after every cycle (joint
+//     state, hand, safety mode, fault) and the samples queued since. wait() sleeps; a caller busy
+//     for seconds only delays its own next command. A cycle woken more than a quarter period late
+//     is an overrun (counted, cycle_stats()); one more than a period late trips the driver's
+//     missed-cycle watchdog: arm commanded safe, WamFault. The destructor commands the arm safe
+//     (zero torques, pucks idle), stops the thread and prints its cycle statistics on stderr.
+// Not thread-safe itself (one caller thread).
 #pragma once
 #include <memory>
 #include <string>
@@ -33,6 +48,16 @@ struct WamRobotConfig {
   double grasp_offset_m = 0.12;   // grasp point along the palm's z (frame 7)
   double hand_max_force_n = 20.0;
   std::size_t sample_buffer_capacity = 100000;
+  bool threaded_cycle = false;  // run the cycle on its own thread at wall-clock deadlines (see above)
+  int realtime_priority = 50;   // SCHED_FIFO priority of that thread (0: do not ask for real time)
+};
+
+// What the cycle thread measured (all zero when the cycle is stepped by wait()).
+struct CycleStats {
+  std::uint64_t cycles = 0;
+  std::uint64_t overruns = 0;          // cycles woken more than a quarter period late
+  std::int64_t worst_lateness_ns = 0;  // latest wake-up after a deadline
+  bool realtime = false;               // SCHED_FIFO granted
 };
 
 class WamRobot : public Robot {
@@ -50,7 +75,11 @@ class WamRobot : public Robot {
   Microphone* microphone() override { return nullptr; }
   std::int64_t now_ns() const override;
 
+  // The driver itself: for a stepped robot (tests, EmulatedWamRobot). With a cycle thread it
+  // belongs to that thread; read state through arm(), hand() and cycle_stats() instead.
   WamDriver& driver() { return driver_; }
+  bool threaded() const { return cycle_ != nullptr; }
+  CycleStats cycle_stats() const;
   // Waits (running cycles) until the safety module is ACTIVE; false on timeout.
   bool wait_for_activation(double timeout_s);
   // Keeps `owned` alive as long as the robot (make_wam_robot's bus and emulator).
@@ -66,6 +95,16 @@ class WamRobot : public Robot {
  private:
   class WamArm;
   class WamHand;
+  struct Cycle;
+  struct Snapshot;
+  struct LinearPath;
+  struct Command;
+  Snapshot snapshot() const;  // the driver's state, directly or as the cycle thread last published it
+  Snapshot snapshot_of_driver() const;
+  void post(const Command& c);  // applied now (stepped) or before the thread's next cycle
+  static void apply(WamDriver& d, LinearPath& path, const Command& c);
+  void start_cycle_thread();
+  void cycle_loop();
   std::shared_ptr<void> owned_;  // first member: destroyed last
   WamRobotConfig config_;
   WamDriver driver_;
@@ -73,13 +112,17 @@ class WamRobot : public Robot {
   std::unique_ptr<WamArm> arm_;
   std::unique_ptr<WamHand> hand_;
   std::unique_ptr<BufferedSensor<Proprioception, ProprioSample>> proprio_;
+  std::unique_ptr<LinearPath> path_;  // the straight-line move in progress (the cycle's side)
+  std::unique_ptr<Cycle> cycle_;      // threaded_cycle only
 };
 
 // The binding's factory for `--hal wam:<spec>`: "emulated" = virtual bus + puck emulator (rigid
-// arm plant at the ready pose, hand, the pendant's Shift-Activate pressed after start-up);
-// anything else names a SocketCAN interface ("can0"), whose operator presses Shift-Activate.
-// Throws std::invalid_argument for an empty spec, CanBusError if the interface cannot be opened,
-// WamFault if the WAM does not start.
+// arm plant at the ready pose, hand, the pendant's Shift-Activate pressed after start-up; the
+// cycle stepped by wait()); "udp:127.0.0.1:PORT" = CAN over UDP to a grounded-wam-emulator
+// process on that port (threaded cycle; waits up to 5 s for its Shift-Activate); anything else
+// names a SocketCAN interface ("can0", threaded cycle), whose operator presses Shift-Activate.
+// Throws std::invalid_argument for an empty spec or a bad udp host/port (naming it),
+// CanBusError if the interface cannot be opened, WamFault if the WAM does not start.
 std::unique_ptr<Robot> make_wam_robot(const std::string& spec);
 
 // "emulated" inside a simulation the caller owns (a session whose experimenter resets `world`):

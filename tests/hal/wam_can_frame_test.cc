@@ -5,21 +5,14 @@
 #include <stdexcept>
 
 #include "hal/wam/can_frame.h"
+#include "tests/hal/wam/rig.h"
 
 namespace grounded::hal::wam {
 namespace {
 
 std::vector<int> bytes(const CanFrame& f) { return std::vector<int>(f.data, f.data + f.dlc); }
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 TEST(WamCanFrame, IdsFromSourceDestinationAndGroup) {
   EXPECT_EQ(make_id(kHost, kGroupWam, true), 0x404u);         // position request to the whole WAM

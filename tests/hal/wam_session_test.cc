@@ -43,14 +43,7 @@ constexpr std::int64_t kDurationTolerance = 2'000'000;  // ns: one driver cycle
 // sim's; the shake's contact outcome is sensitive to it).
 constexpr double kHeldObjectTolerance = 0.04;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using wam::testing::error_of;
 
 struct SessionRun {
   std::vector<RecordedInteraction> interactions;  // without their RGB-D pixels

@@ -93,4 +93,15 @@ std::string fault_of(F&& f) {
   return "(no fault)";
 }
 
+// The message of whatever std::exception f throws, "(no error)" if none.
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 }  // namespace grounded::hal::wam::testing
