@@ -102,13 +102,16 @@ struct UdpEmulator::Impl {
     }
   }
   void forward_until(std::int64_t t) {
+    const std::int64_t begin = steady_now_ns();
     while (auto f = bus.receive(t))
       if (udp.remote_port() > 0) udp.send(*f);  // nobody to answer before the host's first datagram
+    worst_step_ns = std::max(worst_step_ns, steady_now_ns() - begin);
   }
 
   UdpEmulatorOptions options;
   std::uint64_t datagrams = 0;
   std::int64_t worst_lag_ns = 0;  // longest the bus took to catch up with a datagram's arrival
+  std::int64_t worst_step_ns = 0;  // longest one catch-up took (the physics of the steps in it)
   std::unique_ptr<sim::World> world;  // first: outlives the plant
   VirtualCanBus bus;
   std::unique_ptr<ArmPlant> plant;
@@ -142,8 +145,10 @@ void UdpEmulator::run(const std::atomic<bool>& stop) {
     if (first_request < 0 && is_position_request(*f)) first_request = m.bus.now_ns();
     m.bus.send(*f);
   }
-  std::fprintf(stderr, "wam-emulator: %llu datagrams from the host; the bus caught up with an arrival in %.3f ms at worst\n",
-               static_cast<unsigned long long>(m.datagrams), m.worst_lag_ns * 1e-6);
+  std::fprintf(stderr,
+               "wam-emulator: %llu datagrams from the host; the bus caught up with an arrival in %.3f ms at worst, "
+               "with the present in %.3f ms at worst\n",
+               static_cast<unsigned long long>(m.datagrams), m.worst_lag_ns * 1e-6, m.worst_step_ns * 1e-6);
 }
 
 int run_udp_emulator_main(const std::vector<std::string>& args) {
