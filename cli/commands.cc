@@ -74,7 +74,7 @@ void Commands::add_to(CLI::App& app) {
       run(false);
     } else {
       std::cerr << "grounded run: --hal " << hal
-                << ": unknown binding (valid: sim, wam:emulated, wam:<CAN interface> e.g. wam:can0, replay:LOG)\n";
+                << ": unknown binding (valid: sim, wam:emulated, wam:<CAN interface> e.g. wam:can0, wam:udp:127.0.0.1:PORT, replay:LOG)\n";
       exit_code = 2;
     }
   });
