@@ -109,7 +109,8 @@ bool timing_fault(const std::string& e) {
 }
 
 // Runs `body` up to three times while it stops on a timing fault (each attempt with a fresh
-// emulator process); skips, naming the faults, if all three did. Other failures fail.
+// emulator process; the body checks first that the watchdog commanded the arm safe); skips,
+// naming the faults, if all three did. Other failures fail.
 void with_retries(const std::function<void()>& body) {
   std::string faults;
   for (int attempt = 1; attempt <= 3; ++attempt) {
@@ -127,6 +128,25 @@ void with_retries(const std::function<void()>& body) {
 
 using testing::error_of;
 
+// The last frames the host sent: zero torques to both groups, then every arm puck idle (what the
+// driver sends on any fault); and every torque frame it ever sent within the limits.
+void expect_commanded_safe(Recorded& sent, const WamDriver& driver) {
+  std::lock_guard<std::mutex> g(sent.mutex);
+  const auto& f = sent.frames;
+  const std::size_t n = f.size();
+  ASSERT_GE(n, 3u);
+  EXPECT_EQ(decode_torques(f[n - 3].frame), (std::array<std::int32_t, 4>{0, 0, 0, 0}));
+  EXPECT_EQ(decode_torques(f[n - 2].frame), (std::array<std::int32_t, 4>{0, 0, 0, 0}));
+  const PropertyMessage idle = decode_property(f[n - 1].frame);
+  EXPECT_TRUE(decode_id(f[n - 1].frame.id).to_group);
+  EXPECT_EQ(decode_id(f[n - 1].frame.id).to, kGroupWam);
+  EXPECT_EQ(idle.property, prop::MODE);
+  EXPECT_EQ(idle.value, mode::IDLE);
+  testing::Rig check_only;
+  check_only.host_frames = f;
+  check_only.expect_every_torque_frame_within_limits(driver);
+}
+
 TEST(WamUdp, DriverOverUdpToASecondProcessMovesReadsTheHandAndStopsSafeWhenItDies) {
   with_retries([] {
   EmulatorProcess emulator;
@@ -136,31 +156,35 @@ TEST(WamUdp, DriverOverUdpToASecondProcessMovesReadsTheHandAndStopsSafeWhenItDie
   const WamRobotConfig c = threaded_config();
   auto robot = std::make_unique<WamRobot>(bus, c);  // start-up over UDP: enumeration, wake-up (~1.3 s)
   ASSERT_TRUE(robot->threaded());
-  ASSERT_TRUE(robot->wait_for_activation(5.0)) << "the emulator presses Shift-Activate after the host's start-up";
-
   Eigen::VectorXd target = sim::WamModel::ready_pose();
   target[0] += 0.3;
   target[3] -= 0.2;
-  robot->arm().move_joints(target, 1.0);
-  ASSERT_TRUE(robot->wait_until_arrived(5.0, 0.01));
-  EXPECT_LT((robot->arm().joint_state().q - target).cwiseAbs().maxCoeff(), 0.01);
+  try {
+    ASSERT_TRUE(robot->wait_for_activation(5.0)) << "the emulator presses Shift-Activate after the host's start-up";
+    robot->arm().move_joints(target, 1.0);
+    ASSERT_TRUE(robot->wait_until_arrived(5.0, 0.01));
+    EXPECT_LT((robot->arm().joint_state().q - target).cwiseAbs().maxCoeff(), 0.01);
 
-  robot->hand().grasp(10.0);  // nothing in the hand: the fingers close all the way
-  robot->wait(1.5);
-  const Eigen::VectorXd closed = robot->hand().joint_positions();
-  EXPECT_GT(closed[2], 1.5) << "hand feedback over UDP";
-  robot->hand().open();
-  robot->wait(1.0);
-  EXPECT_LT(robot->hand().joint_positions()[2], 0.3);
+    robot->hand().grasp(10.0);  // nothing in the hand: the fingers close all the way
+    robot->wait(1.5);
+    const Eigen::VectorXd closed = robot->hand().joint_positions();
+    EXPECT_GT(closed[2], 1.5) << "hand feedback over UDP";
+    robot->hand().open();
+    robot->wait(1.0);
+    EXPECT_LT(robot->hand().joint_positions()[2], 0.3);
 
-  // Proprioception: one sample per cycle of the thread, on the robot's clock.
-  const auto samples = robot->proprioception().drain();
-  EXPECT_GT(double(samples.size()), 2.5 / c.driver.period_s);
-  const CycleStats stats = robot->cycle_stats();
-  std::printf("cycle thread: %llu cycles, %llu overruns, worst lateness %.3f ms, SCHED_FIFO %s\n",
-              static_cast<unsigned long long>(stats.cycles), static_cast<unsigned long long>(stats.overruns),
-              stats.worst_lateness_ns * 1e-6, stats.realtime ? "yes" : "no");
-  EXPECT_GT(double(stats.cycles), 2.5 / c.driver.period_s);  // move, close, open: > 2.5 s of cycles
+    // Proprioception: one sample per cycle of the thread, on the robot's clock.
+    const auto samples = robot->proprioception().drain();
+    EXPECT_GT(double(samples.size()), 2.5 / c.driver.period_s);
+    const CycleStats stats = robot->cycle_stats();
+    std::printf("cycle thread: %llu cycles, %llu overruns, worst lateness %.3f ms, SCHED_FIFO %s\n",
+                static_cast<unsigned long long>(stats.cycles), static_cast<unsigned long long>(stats.overruns),
+                stats.worst_lateness_ns * 1e-6, stats.realtime ? "yes" : "no");
+    EXPECT_GT(double(stats.cycles), 2.5 / c.driver.period_s);  // move, close, open: > 2.5 s of cycles
+  } catch (const WamFault&) {
+    expect_commanded_safe(sent, robot->driver());  // a deadline the machine missed: the watchdog commanded safe
+    throw;                                         // with_retries: a fresh attempt
+  }
 
   // The emulator dies: the next position request goes unanswered, the driver commands safe.
   const std::size_t before_kill = [&] {
@@ -175,21 +199,9 @@ TEST(WamUdp, DriverOverUdpToASecondProcessMovesReadsTheHandAndStopsSafeWhenItDie
   {
     std::lock_guard<std::mutex> g(sent.mutex);
     ASSERT_GT(sent.frames.size(), before_kill);
-    // The last frames: zero torques to both groups, then every arm puck idle.
-    const auto& f = sent.frames;
-    const std::size_t n = f.size();
-    ASSERT_GE(n, 3u);
-    EXPECT_EQ(decode_torques(f[n - 3].frame), (std::array<std::int32_t, 4>{0, 0, 0, 0}));
-    EXPECT_EQ(decode_torques(f[n - 2].frame), (std::array<std::int32_t, 4>{0, 0, 0, 0}));
-    const PropertyMessage idle = decode_property(f[n - 1].frame);
-    EXPECT_TRUE(decode_id(f[n - 1].frame.id).to_group);
-    EXPECT_EQ(decode_id(f[n - 1].frame.id).to, kGroupWam);
-    EXPECT_EQ(idle.property, prop::MODE);
-    EXPECT_EQ(idle.value, mode::IDLE);
-    testing::Rig check_only;
-    check_only.host_frames = f;
-    check_only.expect_every_torque_frame_within_limits(robot->driver());
+    ASSERT_GT(sent.frames.size(), before_kill);
   }
+  expect_commanded_safe(sent, robot->driver());
   robot.reset();  // stops the thread (prints its statistics)
   });
 }
@@ -209,9 +221,9 @@ TEST(WamUdp, TheCycleKeepsItsDeadlinesWhileTheCallerIsBusy) {
   // fault; on the thread the arm carries on to its target.
   std::this_thread::sleep_for(std::chrono::milliseconds(800));
   const std::uint64_t during = robot.cycle_stats().cycles - before;
+  robot.wait(0.01);  // no fault (a deadline the machine missed throws here: a fresh attempt)
   const double expected = 0.8 / c.driver.period_s;
   EXPECT_NEAR(double(during), expected, 0.2 * expected) << "one cycle per period of wall-clock time";
-  robot.wait(0.01);  // no fault
   ASSERT_TRUE(robot.wait_until_arrived(3.0, 0.01));
   const CycleStats s = robot.cycle_stats();
   std::printf("busy caller: %llu cycles in 0.8 s, %llu overruns in %llu cycles, worst lateness %.3f ms\n",
