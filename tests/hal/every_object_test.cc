@@ -1,15 +1,23 @@
-// Issue 6, "each behaviour runs on every shipped object": the object behaviours of chapters 5 and
-// 6 (grasp, move right, shake, flip, drop) on every object of every shipped set, upright and
-// flipped, one trial each with the protocols' grasp assist, judged from the world's ground truth
-// (here in the test only). The behaviours get only what the session gives them: the object's
-// mark, its height and hal::grasp_width (the experimenter's measures).
+// Issue 6, "each behaviour runs on every shipped object", judged from the world's ground truth
+// (here in the test only), one trial per object, upright and flipped, with the protocols' grasp
+// assist. The behaviours get only what the session gives them: the marks, the object's height
+// and hal::grasp_width (the experimenter's measures).
+//   - The training sets (ch4, ch5, ch6): chapter 5's trial (grasp the block, position the hand
+//     over the object's centre, drop the block, grasp the object, move it right, shake, flip,
+//     drop it); an upright container takes the block in, a flipped one does not.
+//   - The novel sets, which the protocols only look at: the object behaviours alone. (Dropped
+//     from 42 cm the block bounces out of the shallow ceramic bowl, and a block left on a flipped
+//     storage box or paint can is in the fingers' way; neither happens in a shipped protocol.)
+//   - Chapter 4's push on chapter 4's objects, the only ones it is applied to.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 #include <string>
 
+#include "hal/behaviours/block_behaviours.h"
 #include "hal/behaviours/object_behaviours.h"
+#include "hal/behaviours/push_wave.h"
 #include "hal/session/protocol.h"
 #include "hal/sim/sim_robot.h"
 #include "sim/world/experimenter.h"
@@ -26,12 +34,13 @@ SimRobotConfig physics_only() {
 }
 
 struct Outcome {
+  bool block_grasped = false, block_released = false, block_inside = false;
   bool grasped = false;
   double lifted_z = 0, after_move_dy = 0, after_shake_z = 0, turned_deg = 0, held_z = 0, dropped_z = 0;
   bool released = false;
 };
 
-Outcome run_object_behaviours(const sim::ObjectSpec& spec, std::uint64_t seed) {
+Outcome run_behaviours(const sim::ObjectSpec& spec, bool with_block, std::uint64_t seed) {
   sim::WorldConfig wc;
   wc.seed = seed;
   wc.grasp_assist = true;  // as graphs/protocols/ch5.yaml and ch6.yaml
@@ -41,6 +50,13 @@ Outcome run_object_behaviours(const sim::ObjectSpec& spec, std::uint64_t seed) {
   SimRobot robot(world, physics_only());
   const auto object = [&] { return world.pose(experimenter.object_id()); };
   Outcome o;
+  if (with_block) {
+    o.block_grasped = grasp_block(robot, {0.45, -0.35}).grasped;
+    position_above(robot, {0.55, -0.10}, DropPointDistribution::ch5(grasp_width(spec), 0.0));  // over the centre
+    drop_block(robot);
+    o.block_released = !robot.hand().grasp_succeeded();
+    o.block_inside = world.block_inside(experimenter.object_id(), experimenter.block_id());
+  }
   o.grasped = grasp_object(robot, {0.55, -0.10}, grasp_width(spec), spec.height).grasped;
   o.lifted_z = object().translation().z();
   const double y0 = object().translation().y();
@@ -58,14 +74,42 @@ Outcome run_object_behaviours(const sim::ObjectSpec& spec, std::uint64_t seed) {
   return o;
 }
 
-class EveryShippedObject : public testing::TestWithParam<std::string> {};
+// Pushes the object from its mark and returns how far it moved along `direction`, and across it.
+Eigen::Vector2d push_object(const sim::ObjectSpec& spec, PushDirection direction, std::uint64_t seed) {
+  sim::WorldConfig wc;
+  wc.seed = seed;
+  sim::World world(wc);
+  sim::Experimenter experimenter(world);
+  experimenter.reset(spec, sim::find_block(sim::load_shipped_blocks(), "small_block"), seed);
+  SimRobot robot(world, physics_only());
+  const Eigen::Vector2d before = world.pose(experimenter.object_id()).translation().head<2>();
+  push(robot, {0.55, -0.10}, std::max(spec.top.x(), spec.bottom.x()), direction);  // as the session
+  const Eigen::Vector2d moved = world.pose(experimenter.object_id()).translation().head<2>() - before;
+  const Eigen::Vector2d along = direction == PushDirection::TowardSelf ? Eigen::Vector2d(-1, 0) : Eigen::Vector2d(0, -1);
+  return {moved.dot(along), std::abs(moved.x() * along.y() - moved.y() * along.x())};
+}
 
-TEST_P(EveryShippedObject, IsGraspedHeldThroughMoveAndShakeTurnedByFlipAndDropped) {
+struct SetCase {
+  const char* set;
+  bool with_block;  // chapter 5's whole trial (training sets) or the object behaviours (novel sets)
+};
+
+class EveryShippedObject : public testing::TestWithParam<SetCase> {};
+
+TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlippedAndDropped) {
   int count = 0;
-  for (const sim::LabelledObject& lo : sim::load_shipped_object_set(GetParam())) {
+  for (const sim::LabelledObject& lo : sim::load_shipped_object_set(GetParam().set)) {
     const sim::ObjectSpec& spec = lo.spec;
     SCOPED_TRACE(spec.name);
-    const Outcome o = run_object_behaviours(spec, 7);
+    const Outcome o = run_behaviours(spec, GetParam().with_block, 7);
+    if (GetParam().with_block) {
+      EXPECT_TRUE(o.block_grasped) << spec.name << ": the block was not grasped";
+      EXPECT_TRUE(o.block_released) << spec.name << ": drop_block did not let the block go";
+      if (spec.pose == sim::Pose::Upright && spec.open_top)
+        EXPECT_TRUE(o.block_inside) << spec.name << ": a block dropped over the centre did not land inside";
+      else
+        EXPECT_FALSE(o.block_inside) << spec.name << ": a closed or flipped object held the block";
+    }
     EXPECT_TRUE(o.grasped) << spec.name << ": grasp reported failed";
     EXPECT_GT(o.lifted_z, 0.10) << spec.name << " was not lifted";
     EXPECT_NEAR(o.after_move_dy, -0.20, 0.03) << spec.name << " did not move 20 cm right with the hand";
@@ -78,8 +122,25 @@ TEST_P(EveryShippedObject, IsGraspedHeldThroughMoveAndShakeTurnedByFlipAndDroppe
   EXPECT_GT(count, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Sets, EveryShippedObject, testing::Values("ch4", "ch4_novel", "ch5", "ch5_novel", "ch6"),
-                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+// Each object is pushed once, toward self or toward the right alternately down the set. The hand
+// travels 10 cm past first contact; the object follows it 7.6-10.4 cm (ch4, two seeds, both
+// directions: the light flipped bowls and small buckets least, the open hand's fingers yield).
+TEST(EveryChapter4Object, IsPushedTenCentimetres) {
+  int index = 0;
+  for (const sim::LabelledObject& lo : sim::load_shipped_object_set("ch4")) {
+    const PushDirection d = index++ % 2 == 0 ? PushDirection::TowardSelf : PushDirection::TowardRight;
+    const Eigen::Vector2d m = push_object(lo.spec, d, 9);
+    EXPECT_GT(m.x(), 0.06) << lo.spec.name << " moved only " << m.x() << " m";
+    EXPECT_LT(m.x(), 0.13) << lo.spec.name << " pushed " << (d == PushDirection::TowardSelf ? "toward self" : "right")
+                                   << ": moved " << m.x() << " m along, " << m.y() << " m across";
+    EXPECT_LT(m.y(), 0.03) << lo.spec.name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sets, EveryShippedObject,
+                         testing::Values(SetCase{"ch4", true}, SetCase{"ch5", true}, SetCase{"ch6", true},
+                                         SetCase{"ch4_novel", false}, SetCase{"ch5_novel", false}),
+                         [](const testing::TestParamInfo<SetCase>& info) { return std::string(info.param.set); });
 
 }  // namespace
 }  // namespace grounded::hal
