@@ -3,6 +3,7 @@
 // `replay` binding and compares every command. Through a graph, on a one-trial protocol that
 // renders nothing (grasp block, position above, drop block recorded with audio and proprio).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -15,7 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path dir() { return fs::path(GROUNDED_BINARY_DIR) / "test-tmp" / "session_replay"; }
+// One folder per process: ctest runs each test in its own process, in parallel, and every process
+// records its own log in SetUpTestSuite (a shared folder let one test read another's half-written log).
+fs::path dir() {
+  return fs::path(GROUNDED_BINARY_DIR) / "test-tmp" / ("session_replay-" + std::to_string(::getpid()));
+}
 
 std::string text_of(const RunOutcome& o) {
   return o.diagnostics.to_string() + (o.status ? "" : o.status.error().to_string());
@@ -54,7 +59,10 @@ class SessionReplay : public ::testing::Test {
            "  - {id: write_proprio, type: io.WriteCsv, params: {path: proprio.csv}, inputs: {in: proprio}}\n";
     recorded_ = new RunOutcome(run("rec", {}, log()));
   }
-  static void TearDownTestSuite() { delete recorded_; }
+  static void TearDownTestSuite() {
+    delete recorded_;
+    fs::remove_all(dir());
+  }
   static std::string log() { return (dir() / "rec.log").string(); }
   static RunOutcome* recorded_;
 };
