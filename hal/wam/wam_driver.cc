@@ -29,6 +29,7 @@ WamDriver::WamDriver(CanBus& bus, WamDriverOptions options)
   require_range(o.period_s >= 0.001 && o.period_s <= 0.004, "period_s must be in [0.001, 0.004]");
   period_ns_ = std::llround(o.period_s * 1e9);
   require_range(o.reply_timeout_ns > 0 && o.reply_timeout_ns < period_ns_, "reply_timeout_ns must be in (0, period)");
+  require_range(o.late_cycle_periods >= 1 && o.late_cycle_periods <= 5, "late_cycle_periods must be in [1, 5]");
   require_range(o.heartbeat_timeout_ns > 0 && o.heartbeat_timeout_ns <= 500'000'000, "heartbeat_timeout_ns must be in (0, 500 ms]");
   require_range(o.property_timeout_ns > 0 && o.property_timeout_ns <= 200'000'000, "property_timeout_ns must be in (0, 200 ms]");
   require_range(o.poll_every_cycles >= 4 && o.poll_every_cycles <= 50, "poll_every_cycles must be in [4, 50]");
@@ -358,7 +359,7 @@ void WamDriver::run_cycle() {
   if (!started_) throw std::logic_error("WamDriver::run_cycle: start() first");
   wait_until(next_cycle_);
   const std::int64_t now = bus_.now_ns();
-  if (now > next_cycle_ + period_ns_)
+  if (static_cast<double>(now - next_cycle_) > options_.late_cycle_periods * static_cast<double>(period_ns_))
     fail("missed cycle: cycle " + std::to_string(cycles_) + " ran " + ms(now - next_cycle_) + " after it was due (period " +
          ms(period_ns_) + ")");
   check_watchdogs();

@@ -49,6 +49,9 @@ class WamFault : public std::runtime_error {
 struct WamDriverOptions {
   double period_s = 0.002;                           // 500 Hz; allowed [0.001, 0.004]
   std::int64_t reply_timeout_ns = 1'500'000;         // position replies due after the request; < period
+  // A cycle woken more than this many periods after it was due stops the arm (missed cycle); allowed
+  // [1, 5]. 1 on a real-time host; the UDP tests on a loaded, non-real-time machine allow more.
+  double late_cycle_periods = 1.0;
   std::int64_t heartbeat_timeout_ns = 100'000'000;   // safety module silence; allowed (0, 500 ms]
   std::int64_t property_timeout_ns = 50'000'000;     // a polled device must answer; allowed (0, 200 ms]
   int poll_every_cycles = 5;                         // one extra poll per cycle, each kind every 5 cycles (100 Hz)

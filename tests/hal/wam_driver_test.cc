@@ -125,6 +125,8 @@ TEST(WamDriver, OptionsCannotSwitchTheWatchdogsOff) {
   EXPECT_THROW(WamDriver(bus, with([](auto& o) { o.heartbeat_timeout_ns = 10'000'000'000; })), std::invalid_argument);
   EXPECT_THROW(WamDriver(bus, with([](auto& o) { o.reply_timeout_ns = 5'000'000; })), std::invalid_argument);
   EXPECT_THROW(WamDriver(bus, with([](auto& o) { o.position_margin_rad = 1.0; })), std::invalid_argument);
+  EXPECT_THROW(WamDriver(bus, with([](auto& o) { o.late_cycle_periods = 50; })), std::invalid_argument);
+  EXPECT_THROW(WamDriver(bus, with([](auto& o) { o.late_cycle_periods = 0.5; })), std::invalid_argument);
   EXPECT_THROW(WamDriver(bus, with([](auto& o) { o.limits.max_torque[2] = 100; })), std::invalid_argument);
   EXPECT_NO_THROW(WamDriver(bus, with([](auto& o) { o.limits.max_torque[2] = 20; })));  // narrower is fine
 }

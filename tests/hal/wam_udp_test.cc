@@ -88,12 +88,16 @@ struct Recorded {
 // and 20 ms per id at enumeration, unless GROUNDED_WAM_UDP_PERIOD_MS says otherwise (2 = the
 // WAM's 500 Hz). Loopback UDP between two processes on a shared 2-core machine under load
 // (load average 5-8 while these were written) delays a datagram or a wake-up by 1-3 ms now and
-// then, which at 500 Hz is, correctly, a fault (docs/hal.md). The code path is the same.
+// then, which at 500 Hz is, correctly, a fault (docs/hal.md). The code path is the same. Wake-ups
+// of the cycle thread ran up to 6-7 ms late here without SCHED_FIFO (load average ~2), so these
+// tests let a cycle run up to 5 periods late before the watchdog stops the arm (the driver's
+// default, for a real-time host, is 1); what they test is the transport and the stop, not the host.
 WamRobotConfig threaded_config() {
   WamRobotConfig c;
   c.threaded_cycle = true;
   const char* p = std::getenv("GROUNDED_WAM_UDP_PERIOD_MS");
   c.driver.period_s = (p ? std::atof(p) : 4.0) * 1e-3;
+  c.driver.late_cycle_periods = 5;
   c.driver.reply_timeout_ns = std::llround(c.driver.period_s * 0.75e9);
   c.driver.enumerate_timeout_ns = 20'000'000;
   return c;
