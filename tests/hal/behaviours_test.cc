@@ -11,42 +11,13 @@
 #include "hal/behaviours/push_wave.h"
 #include "hal/sim/sim_robot.h"
 #include "sim/world/experimenter.h"
+#include "tests/hal/sim_trial.h"
 
 namespace grounded::hal {
 namespace {
 
-SimRobotConfig physics_only() {
-  SimRobotConfig c;
-  c.rig.zcam = false;
-  c.rig.head_cameras = false;
-  c.rig.microphone = false;
-  return c;
-}
-
-// One trial's world: the experimenter puts `object` and the small block at their marks.
-struct Trial {
-  explicit Trial(const std::string& object, std::uint64_t seed, bool assist = false, const std::string& set = "ch5")
-      : world(config(seed, assist)), experimenter(world) {
-    spec = sim::find_object(sim::load_shipped_object_set(set), object).spec;
-    experimenter.reset(spec, sim::find_block(sim::load_shipped_blocks(), "small_block"), seed);
-    robot = std::make_unique<SimRobot>(world, physics_only());
-  }
-  static sim::WorldConfig config(std::uint64_t seed, bool assist) {
-    sim::WorldConfig c;
-    c.seed = seed;
-    c.grasp_assist = assist;
-    return c;
-  }
-  // The experimenter's knowledge: where the marks are (not where the noisy reset put things).
-  Eigen::Vector2d object_mark() const { return {0.55, -0.10}; }
-  Eigen::Vector2d block_mark() const { return {0.45, -0.35}; }
-  Eigen::Vector3d block() const { return world.pose(experimenter.block_id()).translation(); }
-  Eigen::Vector3d object() const { return world.pose(experimenter.object_id()).translation(); }
-  sim::World world;
-  sim::Experimenter experimenter;
-  sim::ObjectSpec spec;
-  std::unique_ptr<SimRobot> robot;
-};
+using testing_sim::physics_only;
+using testing_sim::Trial;
 
 TEST(Behaviours, GraspBlockLiftsItAndDropBlockLetsItFallIntoTheContainer) {
   Trial t("red_bucket", 21);

@@ -21,17 +21,12 @@
 #include "hal/session/protocol.h"
 #include "hal/sim/sim_robot.h"
 #include "sim/world/experimenter.h"
+#include "tests/hal/sim_trial.h"
 
 namespace grounded::hal {
 namespace {
 
-SimRobotConfig physics_only() {
-  SimRobotConfig c;
-  c.rig.zcam = false;
-  c.rig.head_cameras = false;
-  c.rig.microphone = false;
-  return c;
-}
+using testing_sim::Trial;
 
 struct Outcome {
   bool block_grasped = false, block_released = false, block_inside = false;
@@ -41,23 +36,18 @@ struct Outcome {
 };
 
 Outcome run_behaviours(const sim::ObjectSpec& spec, bool with_block, std::uint64_t seed) {
-  sim::WorldConfig wc;
-  wc.seed = seed;
-  wc.grasp_assist = true;  // as graphs/protocols/ch5.yaml and ch6.yaml
-  sim::World world(wc);
-  sim::Experimenter experimenter(world);
-  experimenter.reset(spec, sim::find_block(sim::load_shipped_blocks(), "small_block"), seed);
-  SimRobot robot(world, physics_only());
-  const auto object = [&] { return world.pose(experimenter.object_id()); };
+  Trial t(spec, seed, /*assist=*/true);  // as graphs/protocols/ch5.yaml and ch6.yaml
+  SimRobot& robot = *t.robot;
+  const auto object = [&] { return t.object_pose(); };
   Outcome o;
   if (with_block) {
-    o.block_grasped = grasp_block(robot, {0.45, -0.35}).grasped;
-    position_above(robot, {0.55, -0.10}, DropPointDistribution::ch5(grasp_width(spec), 0.0));  // over the centre
+    o.block_grasped = grasp_block(robot, t.block_mark()).grasped;
+    position_above(robot, t.object_mark(), DropPointDistribution::ch5(grasp_width(spec), 0.0));  // over the centre
     drop_block(robot);
     o.block_released = !robot.hand().grasp_succeeded();
-    o.block_inside = world.block_inside(experimenter.object_id(), experimenter.block_id());
+    o.block_inside = t.world.block_inside(t.experimenter.object_id(), t.experimenter.block_id());
   }
-  o.grasped = grasp_object(robot, {0.55, -0.10}, grasp_width(spec), spec.height).grasped;
+  o.grasped = grasp_object(robot, t.object_mark(), grasp_width(spec), spec.height).grasped;
   o.lifted_z = object().translation().z();
   const double y0 = object().translation().y();
   move_right(robot);
@@ -76,15 +66,10 @@ Outcome run_behaviours(const sim::ObjectSpec& spec, bool with_block, std::uint64
 
 // Pushes the object from its mark and returns how far it moved along `direction`, and across it.
 Eigen::Vector2d push_object(const sim::ObjectSpec& spec, PushDirection direction, std::uint64_t seed) {
-  sim::WorldConfig wc;
-  wc.seed = seed;
-  sim::World world(wc);
-  sim::Experimenter experimenter(world);
-  experimenter.reset(spec, sim::find_block(sim::load_shipped_blocks(), "small_block"), seed);
-  SimRobot robot(world, physics_only());
-  const Eigen::Vector2d before = world.pose(experimenter.object_id()).translation().head<2>();
-  push(robot, {0.55, -0.10}, std::max(spec.top.x(), spec.bottom.x()), direction);  // as the session
-  const Eigen::Vector2d moved = world.pose(experimenter.object_id()).translation().head<2>() - before;
+  Trial t(spec, seed);
+  const Eigen::Vector2d before = t.object().head<2>();
+  push(*t.robot, t.object_mark(), std::max(spec.top.x(), spec.bottom.x()), direction);  // as the session
+  const Eigen::Vector2d moved = t.object().head<2>() - before;
   const Eigen::Vector2d along = direction == PushDirection::TowardSelf ? Eigen::Vector2d(-1, 0) : Eigen::Vector2d(0, -1);
   return {moved.dot(along), std::abs(moved.x() * along.y() - moved.y() * along.x())};
 }

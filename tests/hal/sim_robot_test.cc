@@ -10,17 +10,12 @@
 #include "hal/sim/sim_robot.h"
 #include "sim/robot/robot.h"
 #include "sim/world/experimenter.h"
+#include "tests/hal/sim_trial.h"
 
 namespace grounded::hal {
 namespace {
 
-SimRobotConfig physics_only() {
-  SimRobotConfig c;
-  c.rig.zcam = false;
-  c.rig.head_cameras = false;
-  c.rig.microphone = false;
-  return c;
-}
+using testing_sim::physics_only;
 
 TEST(SimRobot, ClockStepsTheWorldAndSensorsArriveTimestamped) {
   sim::World world;
