@@ -15,3 +15,8 @@ sequence:
   - position_above
   - drop_block
   - {behaviour: push, record: [rgbd]}
+# The ZCam of chapter 4's one-arm platform (thesis §4.1: a WAM on a wooden platform; the camera's
+# placement is not given). On the robot's head (51 degrees down, 0.65 m behind the object) the
+# near wall hides 60-90 % of a bucket's bottom, and a block inside is not seen to move with it;
+# from above the table, 0.25 m in front of the object, it sees into every container (ZCamMount.*).
+zcam: {eye: [0.30, -0.05, 1.30], look_at: [0.55, -0.10, 0.0]}

@@ -18,7 +18,7 @@ const std::set<std::string> kBehaviours = {"grasp_block", "position_above", "dro
                                            "drop_object", "wave",           "look"};
 const std::set<std::string> kTopKeys = {"protocol", "description", "objects", "select", "blocks", "trials", "order",
                                         "drop_points", "grasp_assist", "grasp_retries", "replace_block",
-                                        "look_first", "sequence", "record_trial", "colours"};
+                                        "look_first", "sequence", "record_trial", "colours", "zcam"};
 
 // "FILE:LINE: field: reason" for a node of the file.
 [[noreturn]] void fail(const std::string& file, const YAML::Node& at, const std::string& field,
@@ -50,6 +50,31 @@ SensorKind sensor_kind(const std::string& file, const YAML::Node& n, const std::
   for (SensorKind k : {SensorKind::Rgbd, SensorKind::Camera, SensorKind::Audio, SensorKind::Proprio})
     if (s == sensor_kind_name(k)) return k;
   fail(file, n, field, "unknown sensor '" + s + "' (rgbd, camera, audio, proprio)");
+}
+
+Eigen::Vector3d point(const std::string& file, const YAML::Node& n, const std::string& field) {
+  if (!n || !n.IsSequence() || n.size() != 3) fail(file, n, field, "expected [x, y, z] in metres");
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    v[i] = scalar<double>(file, n[i], field + "[" + std::to_string(i) + "]", "a number");
+    if (!std::isfinite(v[i])) fail(file, n[i], field + "[" + std::to_string(i) + "]", "must be finite");
+  }
+  return v;
+}
+
+CameraMount camera_mount(const std::string& file, const YAML::Node& n, const std::string& field) {
+  if (!n.IsMap()) fail(file, n, field, "expected {eye: [x, y, z], look_at: [x, y, z]}");
+  for (const auto& kv : n)
+    if (kv.first.Scalar() != "eye" && kv.first.Scalar() != "look_at")
+      fail(file, kv.first, field + "." + kv.first.Scalar(), "unknown key (eye, look_at)");
+  if (!n["eye"]) fail(file, n, field + ".eye", "missing");
+  if (!n["look_at"]) fail(file, n, field + ".look_at", "missing");
+  CameraMount m{point(file, n["eye"], field + ".eye"), point(file, n["look_at"], field + ".look_at")};
+  const Eigen::Vector3d d = m.look_at - m.eye;
+  if (d.norm() < 0.05) fail(file, n["look_at"], field + ".look_at", "must be at least 5 cm from the eye");
+  if (d.head<2>().norm() < 1e-3 * d.norm())
+    fail(file, n["look_at"], field + ".look_at", "the camera must not look straight up or down (tilt it a little)");
+  return m;
 }
 
 ProtocolStep step(const std::string& file, const YAML::Node& n, const std::string& field) {
@@ -189,6 +214,7 @@ Protocol load_protocol(const std::string& path) {
     if (!n.IsMap()) fail(path, n, "colours", "expected a mapping of feature: {h, s, v}");
     for (const auto& kv : n) p.colours[kv.first.Scalar()] = colour(path, kv.second, "colours." + kv.first.Scalar());
   }
+  if (const auto n = root["zcam"]) p.zcam = camera_mount(path, n, "zcam"), p.zcam_line = n.Mark().line + 1;
   return p;
 }
 

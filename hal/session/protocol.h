@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,13 @@ struct DropPointSpec {
 
 enum class TrialOrder { RoundRobin, ObjectByObject };
 
+// Where a camera is mounted, in the world frame (metres; the robot's base at the origin, x away
+// from the robot over the table, z up): the point it is at and the point it looks at, image up
+// toward +z. It must not look straight down (the image's up would be undefined).
+struct CameraMount {
+  Eigen::Vector3d eye{0, 0, 0}, look_at{1, 0, 0};
+};
+
 struct Protocol {
   std::string name;
   std::string file;                  // where it was read from ("" if built in code)
@@ -61,8 +69,11 @@ struct Protocol {
   // sensors, as chapter 6 films it; the steps' own `record` must then be empty.
   std::vector<SensorKind> record_trial;
   std::map<std::string, ColourRange> colours;  // "block", "hand", and per object name (else from its colour)
+  // The ZCam's mount; unset: on the robot's head. Chapter 4's one-arm platform had its own
+  // (thesis §4.2 gives no placement; ours looks into the containers, graphs/protocols/ch4.yaml).
+  std::optional<CameraMount> zcam;
   int select_line = 0, blocks_line = 0;          // where `select` and `blocks` are (0: not in the file)
-  int look_first_line = 0, record_trial_line = 0;  // likewise
+  int look_first_line = 0, record_trial_line = 0, zcam_line = 0;  // likewise
 };
 
 // Whether a protocol or object-set reference names a file (a path or a .yaml name) rather than

@@ -6,6 +6,7 @@
 #include "hal/behaviours/object_behaviours.h"
 #include "hal/behaviours/push_wave.h"
 #include "sim/render/counter_rng.h"
+#include "sim/render/demo_scene.h"  // look_at
 #include "sim/world/experimenter.h"
 
 namespace grounded::hal {
@@ -87,6 +88,7 @@ void Session::start(std::unique_ptr<SessionBinding> binding) {
     s.grasp_assist = protocol_.grasp_assist;
     s.world = options_.world;
     s.experimenter = experimenter_config_;
+    if (protocol_.zcam) s.zcam_pose = sim::look_at(protocol_.zcam->eye, protocol_.zcam->look_at);
     s.operator_prompt = options_.operator_prompt;
     s.wam_bus_monitor = options_.wam_bus_monitor;
     binding = make_session_binding(options_.binding, s);

@@ -52,6 +52,7 @@ struct SessionBindingSettings {
   bool grasp_assist = true;                // the sim's grasp assist (Protocol::grasp_assist)
   sim::WorldConfig world;                  // base physics settings; seed and grasp_assist set from above
   sim::ExperimenterConfig experimenter;    // the marks (known on every binding) and randomisation
+  std::optional<Eigen::Isometry3d> zcam_pose;  // simulated rigs: the ZCam's mount (Protocol::zcam); unset: the head
   OperatorPrompt operator_prompt;          // wam:IF only; empty: trial set-up is not supported
   wam::VirtualCanBus::Monitor wam_bus_monitor;  // wam:emulated only: every frame on its bus (tests)
 };

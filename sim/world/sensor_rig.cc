@@ -50,7 +50,7 @@ SensorRig::SensorRig(World& world, SensorRigConfig config)
   }
 }
 
-Eigen::Isometry3d SensorRig::zcam_pose() const { return Robot::zcam_pose(); }
+Eigen::Isometry3d SensorRig::zcam_pose() const { return config_.zcam_pose.value_or(Robot::zcam_pose()); }
 
 Eigen::Isometry3d SensorRig::head_camera_pose(int index) const { return Robot::head_camera_pose(index); }
 

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "sim/render/cameras.h"
@@ -33,6 +34,9 @@ struct SensorRigConfig {
   Eigen::Vector3d microphone_position{-0.06, 0.0, 0.72};  // in the head, between the cameras
   bool add_noise = true;
   std::uint64_t seed = 0;
+  // Where the ZCam is mounted (world from camera, OpenCV axes); unset: on the robot's head
+  // (Robot::zcam_pose). Chapter 4's platform had its own mount (graphs/protocols/ch4.yaml).
+  std::optional<Eigen::Isometry3d> zcam_pose;
 };
 
 struct TimedRgbd {
@@ -66,7 +70,8 @@ class SensorRig {
   // the cameras on only while a behaviour is recorded; rendering is most of the rig's cost.
   void set_cameras_active(bool active) { cameras_active_ = active; }
   bool cameras_active() const { return cameras_active_; }
-  // Camera poses (the robot's head; the same fixed head pose when the world has no robot).
+  // Camera poses: the robot's head (the same fixed head pose when the world has no robot), or
+  // the ZCam's mount when the config gives one.
   Eigen::Isometry3d zcam_pose() const;
   Eigen::Isometry3d head_camera_pose(int index) const;
 

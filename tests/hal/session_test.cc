@@ -60,6 +60,27 @@ TEST(Protocol, ErrorsNameTheLineAndTheField) {
             std::string::npos);
 }
 
+TEST(Protocol, ZCamMountIsCheckedWithTheLineAndTheField) {
+  const std::string head = "protocol: p\nobjects: ch5\nsequence: [look]\n";
+  const Protocol p = load_protocol(write_protocol("mount", head + "zcam: {eye: [1.0, -0.1, 1.1], look_at: [0.55, -0.1, 0]}\n"));
+  ASSERT_TRUE(p.zcam.has_value());
+  EXPECT_EQ(p.zcam->eye, Eigen::Vector3d(1.0, -0.1, 1.1));
+  EXPECT_EQ(p.zcam->look_at, Eigen::Vector3d(0.55, -0.1, 0));
+  EXPECT_EQ(p.zcam_line, 4);
+  EXPECT_FALSE(load_shipped_protocol("ch5").zcam.has_value()) << "chapter 5's ZCam is on the robot's head";
+  const std::pair<const char*, const char*> bad[] = {
+      {"zcam: {eye: [1, 0, 1]}\n", ":4: zcam.look_at: missing"},
+      {"zcam: {eye: [1, 0], look_at: [0, 0, 0]}\n", ":4: zcam.eye: expected [x, y, z] in metres"},
+      {"zcam: {eye: [1, 0, up], look_at: [0, 0, 0]}\n", ":4: zcam.eye[2]: expected a number, got 'up'"},
+      {"zcam: {eye: [1, 0, .nan], look_at: [0, 0, 0]}\n", ":4: zcam.eye[2]: must be finite"},
+      {"zcam: {eye: [0.5, 0, 1], look_at: [0.5, 0, 0]}\n", ":4: zcam.look_at: the camera must not look straight up or down"},
+      {"zcam: {eye: [0.5, 0, 1], look_at: [0.5, 0.01, 1]}\n", ":4: zcam.look_at: must be at least 5 cm from the eye"},
+      {"zcam: {eye: [1, 0, 1], look_at: [0, 0, 0], fov: 60}\n", ":4: zcam.fov: unknown key (eye, look_at)"},
+      {"zcam: [1, 0, 1]\n", ":4: zcam: expected {eye: [x, y, z], look_at: [x, y, z]}"},
+  };
+  for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
+}
+
 TEST(Protocol, ColourRangesFromObjectColours) {
   const ColourRange red = colour_range_for(0.80f, 0.08f, 0.06f);  // hue ~1 degree: wraps around 0
   EXPECT_GT(red.h_min, red.h_max);

@@ -1,0 +1,97 @@
+// Where the ZCam is mounted (Protocol::zcam, issue 7): chapter 4's outcome is the block moving
+// with a container, so the camera must see a block lying on the bottom of every container the
+// protocol pushes. From the robot's head (51 degrees down, 0.65 m behind the object) the near
+// wall hides most of a bucket's bottom; the chapter-4 mount looks down into it. And a session
+// takes its frames from the mount its protocol names.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "hal/session/protocol.h"
+#include "hal/session/session.h"
+#include "sim/render/cameras.h"
+#include "sim/render/demo_scene.h"
+#include "sim/render/rasterizer.h"
+#include "sim/robot/robot.h"
+#include "sim/world/experimenter.h"
+
+namespace grounded::hal {
+namespace {
+
+// The share of a block lying on the object's bottom that the ZCam sees, averaged over the
+// bottom's points (a grid of 9 inside the inner wall): its pixels among the rendered body ids
+// with the object in place, over its pixels with the object taken away.
+double share_of_bottom_seen(sim::World& world, sim::Experimenter& e, const sim::ObjectSpec& object,
+                            const Eigen::Isometry3d& camera_pose) {
+  sim::Rasterizer rasterizer;
+  const sim::CameraModel camera = sim::ZCam().depth_camera(camera_pose);
+  const Eigen::Isometry3d object_pose = world.pose(e.object_id());
+  const double reach = std::min(object.bottom.x(), object.profile == sim::Profile::Round ? object.bottom.x() : object.bottom.y()) / 2 -
+                       object.wall - 0.03;  // the block's centre stays 3 cm inside the wall
+  double seen = 0;
+  int points = 0;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j) {
+      Eigen::Isometry3d block = Eigen::Isometry3d::Identity();
+      block.translation() = object_pose.translation() + Eigen::Vector3d(i * reach / 1.5, j * reach / 1.5, object.base + 0.02);
+      world.set_pose(e.block_id(), block);
+      const int visible = cv::countNonZero(sim::render_body_ids(rasterizer, world.scene_view(), camera) == e.block_id());
+      Eigen::Isometry3d away = object_pose;
+      away.translation().x() += 5;
+      world.set_pose(e.object_id(), away);
+      const int unoccluded = cv::countNonZero(sim::render_body_ids(rasterizer, world.scene_view(), camera) == e.block_id());
+      world.set_pose(e.object_id(), object_pose);
+      EXPECT_GT(unoccluded, 20) << object.name << ": the block is out of the camera's view";
+      seen += unoccluded > 0 ? std::min(1.0, double(visible) / unoccluded) : 0.0;
+      ++points;
+    }
+  return seen / points;
+}
+
+TEST(ZCamMount, ChapterFourSeesTheBottomOfEveryContainerItPushesAndOfTheNovelOnes) {
+  const Protocol ch4 = load_shipped_protocol("ch4");
+  ASSERT_TRUE(ch4.zcam.has_value()) << "graphs/protocols/ch4.yaml names the platform's ZCam mount";
+  ASSERT_TRUE(load_shipped_protocol("ch4_novel").zcam.has_value()) << "the novel objects are seen by the same camera";
+  EXPECT_EQ(load_shipped_protocol("ch4_novel").zcam->eye, ch4.zcam->eye);
+  EXPECT_EQ(load_shipped_protocol("ch4_novel").zcam->look_at, ch4.zcam->look_at);
+  const Eigen::Isometry3d mount = sim::look_at(ch4.zcam->eye, ch4.zcam->look_at);
+  sim::World world(sim::WorldConfig{});
+  sim::Experimenter e(world);
+  const sim::BlockSpec block = sim::find_block(sim::load_shipped_blocks(), "small_block");
+  double head_on_big_red_bucket = 1;
+  for (const char* set : {"ch4", "ch4_novel"})
+    for (const auto& o : sim::load_shipped_object_set(set)) {
+      if (o.spec.pose != sim::Pose::Upright) continue;
+      e.reset(o.spec, block, 1);
+      const double from_mount = share_of_bottom_seen(world, e, o.spec, mount);
+      EXPECT_GE(from_mount, 0.75) << set << "/" << o.spec.name;
+      if (o.spec.name == "big_red_bucket") head_on_big_red_bucket = share_of_bottom_seen(world, e, o.spec, sim::Robot::zcam_pose());
+    }
+  EXPECT_LT(head_on_big_red_bucket, 0.3) << "the head's view into a tall bucket (why chapter 4 has its own mount)";
+}
+
+// A look at the empty table through a mount that looks at a bare patch of table from 1.57 m: the
+// depth at the image centre is that distance (from the head it would be about 1 m).
+TEST(ZCamMount, ASessionTakesItsFramesFromTheProtocolsMount) {
+  const auto path = std::filesystem::path(GROUNDED_BINARY_DIR) / "tests" / "hal" / "mounted.yaml";
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path) << "protocol: mounted\nobjects: ch5\nselect: [red_bucket]\ntrials: 1\nlook_first: false\n"
+                         "sequence: [{behaviour: look, record: [rgbd]}]\n"
+                         "zcam: {eye: [1.0, 0.25, 1.5], look_at: [0.55, 0.25, 0.0]}\n";
+  Session session(load_protocol(path.string()), SessionOptions{.seed = 2});
+  const cv::Mat& depth = session.background().depth;
+  ASSERT_FALSE(depth.empty());
+  const double expected = (Eigen::Vector3d(1.0, 0.25, 1.5) - Eigen::Vector3d(0.55, 0.25, 0.0)).norm();
+  const float centre = depth.at<float>(depth.rows / 2, depth.cols / 2);
+  EXPECT_NEAR(centre, expected - 0.0 /* the table's top is at z = 0 */, 0.04);
+  RecordedInteraction look;
+  ASSERT_TRUE(session.next(look));
+  ASSERT_EQ(look.rgbd.size(), 1u);
+  // The bucket stands at its mark (0.55, -0.10), off the image centre: the centre still sees the table.
+  EXPECT_NEAR(look.rgbd[0].depth.at<float>(depth.rows / 2, depth.cols / 2), expected, 0.04);
+}
+
+}  // namespace
+}  // namespace grounded::hal
