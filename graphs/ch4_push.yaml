@@ -96,4 +96,6 @@ nodes:
   - {id: write_history, type: io.WriteCsv, params: {path: outcome_counts.csv}, inputs: {in: history}}
   # for the figures (scripts/figures): the categories and one colour thumbnail per object
   - {id: write_categories, type: io.WriteCsv, params: {path: categories.csv}, inputs: {in: categories}}
+  # per interaction, whether the block was inside the object (ground truth: an eval node writes it, nothing reads it back)
+  - {id: write_interaction_truth, type: eval.WriteTruth, params: {path: interaction_truth.csv}, inputs: {truth: interactions}}
   - {id: write_thumbnails, type: io.WriteImage, params: {path: "thumbnails/{object}.png", once_per: object}, inputs: {in: thumbnails}}

@@ -69,3 +69,5 @@ nodes:
   # for the figures (scripts/figures): the edge count of every window of every trial (Fig. 6.6), the categories (Fig. 6.7)
   - {id: write_edge_counts, type: io.AppendCsv, params: {path: dependency_edges.csv}, inputs: {in: edge_counts}}
   - {id: write_categories, type: io.WriteCsv, params: {path: categories.csv}, inputs: {in: categories}}
+  # per interaction, whether the block was inside the object (ground truth: an eval node writes it, nothing reads it back)
+  - {id: write_interaction_truth, type: eval.WriteTruth, params: {path: interaction_truth.csv}, inputs: {truth: interactions}}
