@@ -1,6 +1,7 @@
 # Chapter 5 (thesis §5.3): grasp the block, hold it above the object, then six behaviours, each
-# recorded with audio and RGB-D: drop block, grasp object, move right (3 s), shake (4 s), flip
-# (2 s), drop object (1 s). Round robin: one trial with each of the 20 objects, then the next.
+# recorded with audio and RGB-D: drop block, grasp object (the hand closing, 1 s; the reach to the
+# rim before it and the lift after it are not recorded), move right (3 s), shake (4 s), flip (2 s),
+# drop object (1 s). Round robin: one trial with each of the 20 objects, then the next.
 # A failed object grasp repeats the trial (63 of 2000 in the thesis). Format: docs/hal.md.
 protocol: ch5
 objects: ch5
@@ -14,7 +15,9 @@ sequence:
   - grasp_block
   - position_above
   - {behaviour: drop_block,   record: [audio, rgbd]}
+  - reach_object
   - {behaviour: grasp_object, record: [audio, rgbd]}
+  - lift_object
   - {behaviour: move_right,   record: [audio, rgbd]}
   - {behaviour: shake,        record: [audio, rgbd]}
   - {behaviour: flip,         record: [audio, rgbd]}

@@ -13,4 +13,4 @@ look_first: false
 colours:
   hand: {h: [158, 169], s: [110, 255], v: [60, 255]}   # the hand's magenta (sRGB hue 328 deg = 164; the candy basket is at 175, the purple bucket at 150)
 record_trial: [camera]        # one interaction per trial: the whole ~40 s film
-sequence: [grasp_block, wave, position_above, drop_block, grasp_object, wave, drop_object]
+sequence: [grasp_block, wave, position_above, drop_block, reach_object, grasp_object, lift_object, wave, drop_object]

@@ -15,25 +15,58 @@ void check_duration(double s, const char* what) {
 }
 }  // namespace
 
-GraspResult grasp_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
-                         const GraspObjectOptions& o) {
+namespace {
+// Where grasp_object puts the grasp point: rim_inset inside the upper edge nearest the robot's
+// right, grasp_above_rim above it; the palm faces down, the fingers close along -y.
+constexpr double kGraspYaw = -M_PI / 2;  // closing direction along -y: F3 outside the right-hand wall
+Eigen::Vector3d grasp_point(const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
+                            const GraspObjectOptions& o) {
   if (!(top_width_m > 0) || !(height_m > 0) || !std::isfinite(top_width_m) || !std::isfinite(height_m))
     throw std::invalid_argument("grasp_object: top_width_m and height_m must be > 0");
-  GraspResult r;
-  r.span = {"grasp_object", robot.now_ns(), 0};
-  const double yaw = -M_PI / 2;  // closing direction along -y: F3 outside the right-hand wall
-  const Eigen::Vector3d grasp(object_xy.x(), object_xy.y() - (0.5 * top_width_m - o.rim_inset), height_m + o.grasp_above_rim);
+  return {object_xy.x(), object_xy.y() - (0.5 * top_width_m - o.rim_inset), height_m + o.grasp_above_rim};
+}
+}  // namespace
+
+BehaviourSpan reach_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
+                           const GraspObjectOptions& o) {
+  const Eigen::Vector3d grasp = grasp_point(object_xy, top_width_m, height_m, o);
+  BehaviourSpan s{"reach_object", robot.now_ns(), 0};
   robot.hand().open();
-  robot.arm().move_cartesian(palm_down_at(grasp + Eigen::Vector3d(0, 0, o.approach_above), yaw));
+  robot.arm().move_cartesian(palm_down_at(grasp + Eigen::Vector3d(0, 0, o.approach_above), kGraspYaw));
   robot.wait(o.approach_s);
-  robot.arm().move_linear(palm_down_at(grasp, yaw), o.descend_s);
+  robot.arm().move_linear(palm_down_at(grasp, kGraspYaw), o.descend_s);
   robot.wait(o.descend_s);
+  s.end_ns = robot.now_ns();
+  return s;
+}
+
+BehaviourSpan close_on_object(Robot& robot, const GraspObjectOptions& o) {
+  BehaviourSpan s{"grasp_object", robot.now_ns(), 0};
   robot.hand().grasp(o.force_limit_n);
   robot.wait(o.close_s);
-  robot.arm().move_linear(palm_down_at(grasp + Eigen::Vector3d(0, 0, o.lift), yaw), o.lift_s);
+  s.end_ns = robot.now_ns();
+  return s;
+}
+
+GraspResult lift_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
+                        const GraspObjectOptions& o) {
+  const Eigen::Vector3d grasp = grasp_point(object_xy, top_width_m, height_m, o);
+  GraspResult r;
+  r.span = {"lift_object", robot.now_ns(), 0};
+  robot.arm().move_linear(palm_down_at(grasp + Eigen::Vector3d(0, 0, o.lift), kGraspYaw), o.lift_s);
   robot.wait(o.lift_s);
   r.grasped = robot.hand().grasp_succeeded();
   r.span.end_ns = robot.now_ns();
+  return r;
+}
+
+GraspResult grasp_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
+                         const GraspObjectOptions& o) {
+  const std::int64_t start = robot.now_ns();
+  reach_object(robot, object_xy, top_width_m, height_m, o);
+  close_on_object(robot, o);
+  GraspResult r = lift_object(robot, object_xy, top_width_m, height_m, o);
+  r.span = {"grasp_object", start, r.span.end_ns};
   return r;
 }
 

@@ -33,8 +33,20 @@ struct GraspObjectOptions {
 // object_xy: centre; top_width_m: the upper end's width along y, the closing direction (rim
 // diameter, or a rectangular object's y side: hal::grasp_width); height_m: rim height.
 // grasped = Hand::grasp_succeeded() after the lift (the protocol repeats a failed trial).
+// The whole grasp: reach_object, close_on_object, lift_object in turn (the same commands).
 GraspResult grasp_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
                          const GraspObjectOptions& options = {});
+
+// Its three phases, so that a protocol records only the closing of the hand (thesis ch5: "grasp
+// took 1 second"; the reach to the rim and the lift are not part of the interaction):
+// reach_object opens the hand, goes above the grasp point and descends onto it (approach_s +
+// descend_s); close_on_object closes the hand with force_limit_n and waits close_s; lift_object
+// lifts straight up by `lift` in lift_s and reports whether the hand still holds the object.
+BehaviourSpan reach_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
+                           const GraspObjectOptions& options = {});
+BehaviourSpan close_on_object(Robot& robot, const GraspObjectOptions& options = {});
+GraspResult lift_object(Robot& robot, const Eigen::Vector2d& object_xy, double top_width_m, double height_m,
+                        const GraspObjectOptions& options = {});
 
 struct MoveRightOptions {
   double distance = 0.20;   // m, towards the robot's right (world -y)

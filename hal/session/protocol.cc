@@ -13,9 +13,10 @@
 namespace grounded::hal {
 namespace {
 
-const std::set<std::string> kBehaviours = {"grasp_block", "position_above", "drop_block", "push",
-                                           "grasp_object", "move_right",     "shake",      "flip",
-                                           "drop_object", "wave",           "look"};
+const std::set<std::string> kBehaviours = {"grasp_block",  "position_above", "drop_block", "push",
+                                           "reach_object", "grasp_object",   "lift_object", "move_right",
+                                           "shake",        "flip",           "drop_object", "wave",
+                                           "look"};
 const std::set<std::string> kTopKeys = {"protocol", "description", "objects", "select", "blocks", "trials", "order",
                                         "drop_points", "grasp_assist", "grasp_retries", "replace_block",
                                         "look_first", "sequence", "record_trial", "colours", "zcam"};
@@ -215,7 +216,27 @@ Protocol load_protocol(const std::string& path) {
     for (const auto& kv : n) p.colours[kv.first.Scalar()] = colour(path, kv.second, "colours." + kv.first.Scalar());
   }
   if (const auto n = root["zcam"]) p.zcam = camera_mount(path, n, "zcam"), p.zcam_line = n.Mark().line + 1;
+  check_grasp_steps(p);
   return p;
+}
+
+void check_grasp_steps(const Protocol& p) {
+  const auto& seq = p.sequence;
+  auto is = [&](std::size_t i, const char* b) { return i < seq.size() && seq[i].behaviour == b; };
+  for (std::size_t i = 0; i < seq.size(); ++i) {
+    const bool ok = is(i, "reach_object")   ? is(i + 1, "grasp_object") && is(i + 2, "lift_object")
+                    : is(i, "grasp_object") ? i >= 1 && is(i - 1, "reach_object") && is(i + 1, "lift_object")
+                    : is(i, "lift_object")  ? i >= 2 && is(i - 1, "grasp_object") && is(i - 2, "reach_object")
+                                            : true;
+    if (!ok) {
+      const std::string at = p.file.empty() ? "protocol '" + p.name + "'"
+                                            : p.file + (seq[i].line > 0 ? ":" + std::to_string(seq[i].line) : "");
+      throw std::invalid_argument(at + ": sequence[" + std::to_string(i) + "]: " + seq[i].behaviour +
+                                  ": the object grasp is reach_object, grasp_object, lift_object, together and in "
+                                  "this order (grasp_object closes the hand where reach_object put it; lift_object "
+                                  "tells whether it holds)");
+    }
+  }
 }
 
 Protocol load_shipped_protocol(const std::string& name) { return load_protocol(sim::sim_data_path("protocols/" + name + ".yaml")); }

@@ -22,8 +22,9 @@ namespace grounded::hal {
 enum class SensorKind { Rgbd, Camera, Audio, Proprio };
 const char* sensor_kind_name(SensorKind kind);  // "rgbd", "camera", "audio", "proprio"
 
-// One step of a trial. Behaviours: grasp_block, position_above, drop_block, push, grasp_object,
-// move_right, shake, flip, drop_object, wave, look (a still RGB-D frame of the scene).
+// One step of a trial. Behaviours: grasp_block, position_above, drop_block, push, reach_object,
+// grasp_object, lift_object, move_right, shake, flip, drop_object, wave, look (a still RGB-D frame
+// of the scene).
 struct ProtocolStep {
   std::string behaviour;
   std::vector<SensorKind> record;  // empty: run, not recorded
@@ -79,6 +80,12 @@ struct Protocol {
 // Whether a protocol or object-set reference names a file (a path or a .yaml name) rather than
 // a shipped one ("ch5").
 bool names_a_file(const std::string& reference);
+
+// The object grasp is three steps, so that only the closing of the hand is recorded (thesis ch5:
+// the grasp took 1 s): reach_object, grasp_object, lift_object, always together and in this order
+// (lift_object tells whether the hand holds the object). Throws std::invalid_argument naming the
+// file, the step's line and the step otherwise; load_protocol and Session check it.
+void check_grasp_steps(const Protocol& protocol);
 
 // Reads a protocol file. Errors are std::invalid_argument "FILE:LINE: field: reason".
 Protocol load_protocol(const std::string& path);

@@ -56,6 +56,7 @@ Session::Session(Protocol protocol, SessionOptions options) : Session(std::move(
 Session::Session(Protocol protocol, SessionOptions options, std::unique_ptr<SessionBinding> binding)
     : protocol_(std::move(protocol)), options_(std::move(options)) {
   if (options_.trials >= 0) protocol_.trials = options_.trials;
+  check_grasp_steps(protocol_);
   objects_ = select_objects(protocol_);
   const auto shipped_blocks = sim::load_shipped_blocks();
   for (const auto& b : protocol_.blocks) {
@@ -227,8 +228,12 @@ void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_
     drop_block(*robot_, bp.drop_block);
   } else if (b == "push") {
     push(*robot_, object_mark(), std::max(object.top.x(), object.bottom.x()), draw_push_direction(seed), bp.push);
+  } else if (b == "reach_object") {
+    reach_object(*robot_, object_mark(), grasp_width(object), object.height, bp.grasp_object);
   } else if (b == "grasp_object") {
-    grasp_ok = grasp_object(*robot_, object_mark(), grasp_width(object), object.height, bp.grasp_object).grasped;
+    close_on_object(*robot_, bp.grasp_object);
+  } else if (b == "lift_object") {
+    grasp_ok = lift_object(*robot_, object_mark(), grasp_width(object), object.height, bp.grasp_object).grasped;
   } else if (b == "move_right") {
     move_right(*robot_, bp.move_right);
   } else if (b == "shake") {

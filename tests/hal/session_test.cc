@@ -37,10 +37,14 @@ TEST(Protocol, ShippedProtocolsLoad) {
   const Protocol ch5 = load_shipped_protocol("ch5");
   EXPECT_EQ(ch5.trials, 100);
   EXPECT_EQ(ch5.order, TrialOrder::RoundRobin);
-  ASSERT_EQ(ch5.sequence.size(), 8u);
+  ASSERT_EQ(ch5.sequence.size(), 10u);
   EXPECT_TRUE(ch5.sequence[0].record.empty());  // grasp block is not recorded
   EXPECT_TRUE(ch5.sequence[2].records(SensorKind::Audio));
-  EXPECT_TRUE(ch5.sequence[7].records(SensorKind::Rgbd));
+  EXPECT_TRUE(ch5.sequence[3].record.empty()) << "the reach to the rim is not part of the grasp's interaction";
+  EXPECT_EQ(ch5.sequence[4].behaviour, "grasp_object");
+  EXPECT_TRUE(ch5.sequence[4].records(SensorKind::Audio));
+  EXPECT_TRUE(ch5.sequence[5].record.empty()) << "nor the lift";
+  EXPECT_TRUE(ch5.sequence[9].records(SensorKind::Rgbd));
   const Protocol ch6 = load_shipped_protocol("ch6");
   EXPECT_EQ(ch6.blocks.size(), 5u);
   EXPECT_EQ(ch6.record_trial, std::vector<SensorKind>{SensorKind::Camera});
@@ -81,6 +85,27 @@ TEST(Protocol, ZCamMountIsCheckedWithTheLineAndTheField) {
   for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
 }
 
+TEST(Protocol, TheObjectGraspIsReachGraspLiftTogether) {
+  const std::string head = "protocol: p\nobjects: ch5\n";
+  EXPECT_NO_THROW(load_protocol(write_protocol("grasp3", head + "sequence: [reach_object, grasp_object, lift_object, shake]\n")));
+  const std::pair<const char*, const char*> bad[] = {
+      {"sequence: [grasp_object, move_right]\n", ":3: sequence[0]: grasp_object: the object grasp is reach_object, grasp_object, lift_object"},
+      {"sequence: [reach_object, grasp_object, move_right]\n", ":3: sequence[0]: reach_object:"},
+      {"sequence:\n  - reach_object\n  - lift_object\n", ":4: sequence[0]: reach_object:"},
+      {"sequence:\n  - look\n  - lift_object\n", ":5: sequence[1]: lift_object:"},
+  };
+  for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
+  Protocol code = load_shipped_protocol("ch5");
+  code.file.clear();
+  code.sequence.erase(code.sequence.begin() + 3);  // reach_object
+  try {
+    Session s(code, SessionOptions{});
+    ADD_FAILURE() << "a protocol built in code is checked too";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("protocol 'ch5': sequence[3]: grasp_object:"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Protocol, ColourRangesFromObjectColours) {
   const ColourRange red = colour_range_for(0.80f, 0.08f, 0.06f);  // hue ~1 degree: wraps around 0
   EXPECT_GT(red.h_min, red.h_max);
@@ -107,7 +132,9 @@ sequence:
   - grasp_block
   - position_above
   - {behaviour: drop_block, record: [audio, rgbd, proprio]}
+  - reach_object
   - {behaviour: grasp_object, record: [audio]}
+  - lift_object
 )"));
   return p;
 }
@@ -141,6 +168,8 @@ TEST(Session, RecordsTheNamedBehavioursAndSensorsInOrder) {
     EXPECT_EQ(f.depth.cols, 320);
   }
   EXPECT_TRUE(got[2].rgbd.empty()) << "grasp_object records audio only";
+  EXPECT_NEAR(double(got[2].end_ns - got[2].start_ns) * 1e-9, 1.0, 0.01)
+      << "the grasp's interaction is the hand closing (GraspObjectOptions::close_s), not the reach or the lift";
   EXPECT_FALSE(got[2].audio.samples.empty());
   EXPECT_EQ(got[0].rgbd.size(), 1u) << "look takes one still frame";
   // Dropped straight above the centre (s.d. 0): inside the upright bucket, not the flipped one.

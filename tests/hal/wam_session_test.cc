@@ -142,7 +142,8 @@ TEST(WamSession, AFlippedObjectIsGraspedOnWamEmulatedAsOnSim) {
   p.trials = 1;
   p.look_first = false;
   p.grasp_retries = 0;  // a failed grasp is skipped, not retried: counted below
-  p.sequence = {ProtocolStep{"grasp_object", {SensorKind::Proprio}}};
+  p.sequence = {ProtocolStep{"reach_object", {}}, ProtocolStep{"grasp_object", {}},
+                ProtocolStep{"lift_object", {SensorKind::Proprio}}};
   for (const char* binding : {"sim", "wam:emulated"}) {
     SCOPED_TRACE(binding);
     SessionOptions o;
@@ -219,8 +220,8 @@ TEST(WamSession, ARecordedSensorTheBindingLacksIsRefusedNamingStepAndSensor) {
   p.objects = {"red_bucket"};
   auto binding = make_robot_only_binding("wam:test", wam::make_wam_robot("emulated"), nullptr);
   const std::string e = error_of([&] { Session s(p, {}, std::move(binding)); });
-  // ch5.yaml's first recorded step is sequence[2], drop_block, on line 16.
-  EXPECT_NE(e.find("ch5.yaml:16: sequence[2]: 'drop_block' records audio, but the wam:test binding has no audio sensor"),
+  // ch5.yaml's first recorded step is sequence[2], drop_block, on line 17.
+  EXPECT_NE(e.find("ch5.yaml:17: sequence[2]: 'drop_block' records audio, but the wam:test binding has no audio sensor"),
             std::string::npos)
       << e;
   EXPECT_NE(e.find("CAN bus carries only the arm's and the hand's"), std::string::npos) << e;
