@@ -13,9 +13,7 @@ namespace {
 void check_duration(double s, const char* what) {
   if (!std::isfinite(s) || s <= 0) throw std::invalid_argument(std::string(what) + ": duration_s must be > 0");
 }
-}  // namespace
 
-namespace {
 // Where grasp_object puts the grasp point: rim_inset inside the upper edge nearest the robot's
 // right, grasp_above_rim above it; the palm faces down, the fingers close along -y.
 constexpr double kGraspYaw = -M_PI / 2;  // closing direction along -y: F3 outside the right-hand wall
