@@ -220,6 +220,11 @@ Protocol load_protocol(const std::string& path) {
   return p;
 }
 
+std::string protocol_where(const Protocol& p, int line, const std::string& field) {
+  return (p.file.empty() ? "protocol '" + p.name + "'" : p.file + (line > 0 ? ":" + std::to_string(line) : "")) + ": " +
+         field + ": ";
+}
+
 void check_grasp_steps(const Protocol& p) {
   const auto& seq = p.sequence;
   auto is = [&](std::size_t i, const char* b) { return i < seq.size() && seq[i].behaviour == b; };
@@ -229,9 +234,7 @@ void check_grasp_steps(const Protocol& p) {
                     : is(i, "lift_object")  ? i >= 2 && is(i - 1, "grasp_object") && is(i - 2, "reach_object")
                                             : true;
     if (!ok) {
-      const std::string at = p.file.empty() ? "protocol '" + p.name + "'"
-                                            : p.file + (seq[i].line > 0 ? ":" + std::to_string(seq[i].line) : "");
-      throw std::invalid_argument(at + ": sequence[" + std::to_string(i) + "]: " + seq[i].behaviour +
+      throw std::invalid_argument(protocol_where(p, seq[i].line, "sequence[" + std::to_string(i) + "]") + seq[i].behaviour +
                                   ": the object grasp is reach_object, grasp_object, lift_object, together and in "
                                   "this order (grasp_object closes the hand where reach_object put it; lift_object "
                                   "tells whether it holds)");

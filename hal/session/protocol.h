@@ -72,10 +72,15 @@ struct Protocol {
   std::map<std::string, ColourRange> colours;  // "block", "hand", and per object name (else from its colour)
   // The ZCam's mount; unset: on the robot's head. Chapter 4's one-arm platform had its own
   // (thesis §4.2 gives no placement; ours looks into the containers, graphs/protocols/ch4.yaml).
+  // Applied to the simulated bindings a Session makes; a binding given to the Session has its own.
   std::optional<CameraMount> zcam;
   int select_line = 0, blocks_line = 0;          // where `select` and `blocks` are (0: not in the file)
   int look_first_line = 0, record_trial_line = 0, zcam_line = 0;  // likewise
 };
+
+// "FILE:LINE: field: " of a protocol field ("protocol 'NAME': field: " for one built in code, and
+// without the line where it is 0), the prefix of the errors found after loading.
+std::string protocol_where(const Protocol& protocol, int line, const std::string& field);
 
 // Whether a protocol or object-set reference names a file (a path or a .yaml name) rather than
 // a shipped one ("ch5").

@@ -28,11 +28,6 @@ DropPointDistribution drop_points(const DropPointSpec& d, const sim::ObjectSpec&
   return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
 }
 
-// "FILE:LINE: field: " of a protocol field, for errors found when the session starts.
-std::string where(const Protocol& p, int line, const char* field) {
-  return (p.file.empty() ? std::string("protocol '") + p.name + "'" : p.file + (line > 0 ? ":" + std::to_string(line) : "")) +
-         ": " + field + ": ";
-}
 
 std::vector<sim::LabelledObject> select_objects(const Protocol& p) {
   auto all = names_a_file(p.object_set) ? sim::load_object_set(p.object_set) : sim::load_shipped_object_set(p.object_set);
@@ -42,7 +37,7 @@ std::vector<sim::LabelledObject> select_objects(const Protocol& p) {
     try {
       out.push_back(sim::find_object(all, name));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(where(p, p.select_line, p.select_line > 0 ? "select" : "objects (a session's subset)") +
+      throw std::invalid_argument(protocol_where(p, p.select_line, p.select_line > 0 ? "select" : "objects (a session's subset)") +
                                   e.what() + " '" + p.object_set + "'");
     }
   }
@@ -63,7 +58,7 @@ Session::Session(Protocol protocol, SessionOptions options, std::unique_ptr<Sess
     try {
       blocks_.push_back(sim::find_block(shipped_blocks, b));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(where(protocol_, protocol_.blocks_line, protocol_.blocks_line > 0 ? "blocks" : "blocks (a session's subset)") + e.what());
+      throw std::invalid_argument(protocol_where(protocol_, protocol_.blocks_line, protocol_.blocks_line > 0 ? "blocks" : "blocks (a session's subset)") + e.what());
     }
   }
   const int n_obj = static_cast<int>(objects_.size()), n_blk = static_cast<int>(blocks_.size());
@@ -89,7 +84,13 @@ void Session::start(std::unique_ptr<SessionBinding> binding) {
     s.grasp_assist = protocol_.grasp_assist;
     s.world = options_.world;
     s.experimenter = experimenter_config_;
-    if (protocol_.zcam) s.zcam_pose = sim::look_at(protocol_.zcam->eye, protocol_.zcam->look_at);
+    if (protocol_.zcam) {
+      try {
+        s.zcam_pose = sim::look_at(protocol_.zcam->eye, protocol_.zcam->look_at);
+      } catch (const std::invalid_argument& e) {  // a mount built in code (a file's is checked on load)
+        throw std::invalid_argument(protocol_where(protocol_, protocol_.zcam_line, "zcam") + e.what());
+      }
+    }
     s.operator_prompt = options_.operator_prompt;
     s.wam_bus_monitor = options_.wam_bus_monitor;
     binding = make_session_binding(options_.binding, s);
@@ -122,7 +123,7 @@ void Session::check_sensors() const {
     return true;
   };
   auto refuse = [&](int line, const std::string& field, const std::string& behaviour, SensorKind k) {
-    throw std::invalid_argument(where(protocol_, line, field.c_str()) + "'" + behaviour + "' records " +
+    throw std::invalid_argument(protocol_where(protocol_, line, field) + "'" + behaviour + "' records " +
                                 sensor_kind_name(k) + ", but the " + binding_->name() + " binding has no " +
                                 sensor_kind_name(k) + " sensor: " + binding_->why_no_sensor());
   };

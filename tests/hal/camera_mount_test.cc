@@ -85,12 +85,26 @@ TEST(ZCamMount, ASessionTakesItsFramesFromTheProtocolsMount) {
   ASSERT_FALSE(depth.empty());
   const double expected = (Eigen::Vector3d(1.0, 0.25, 1.5) - Eigen::Vector3d(0.55, 0.25, 0.0)).norm();
   const float centre = depth.at<float>(depth.rows / 2, depth.cols / 2);
-  EXPECT_NEAR(centre, expected - 0.0 /* the table's top is at z = 0 */, 0.04);
+  EXPECT_NEAR(centre, expected, 0.04);  // the look-at point is on the table's top (z = 0)
   RecordedInteraction look;
   ASSERT_TRUE(session.next(look));
   ASSERT_EQ(look.rgbd.size(), 1u);
   // The bucket stands at its mark (0.55, -0.10), off the image centre: the centre still sees the table.
   EXPECT_NEAR(look.rgbd[0].depth.at<float>(depth.rows / 2, depth.cols / 2), expected, 0.04);
+}
+
+// A mount built in code is not checked on load: the session refuses a degenerate one, naming the
+// protocol and the field, before any binding is made.
+TEST(ZCamMount, AMountBuiltInCodeThatLooksStraightDownIsRefusedNamingTheField) {
+  Protocol p = load_shipped_protocol("ch4_novel");
+  p.file.clear();
+  p.zcam = CameraMount{Eigen::Vector3d(0.55, -0.1, 1.2), Eigen::Vector3d(0.55, -0.1, 0.0)};
+  try {
+    Session s(p, SessionOptions{});
+    ADD_FAILURE() << "a camera looking straight down has no image up";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("protocol 'ch4_novel': zcam: look_at:"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
