@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <iostream>
 
+#include <opencv2/core/utility.hpp>
+
 #include "engine/graph_runner.h"
 #include "engine/record_log_scan.h"
 #include "engine/registry.h"
@@ -156,6 +158,11 @@ void Commands::run(bool replay) {
   req.progress = !quiet && isatty(STDERR_FILENO) && !std::getenv("CI");
   req.command_line = command_line;
   req.interrupt = &g_interrupt;
+  // The engine's threads (and the sessions' worker processes) are the run's parallelism; OpenCV's
+  // own pool only adds threads that spin waiting for work between the nodes' small calls (a
+  // 4-object chapter-5 run: 32.3 s with it, 29.2 s without on one thread; 28.2 s and 23.3 s on
+  // two, on the 2-core VM). Results do not depend on it.
+  cv::setNumThreads(0);
   struct sigaction action {};
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);

@@ -1,10 +1,13 @@
 #include "hal/session/session.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "hal/behaviours/block_behaviours.h"
 #include "hal/behaviours/object_behaviours.h"
 #include "hal/behaviours/push_wave.h"
+#include "hal/session/session_unit.h"
+#include "hal/session/trial_workers.h"
 #include "sim/render/counter_rng.h"
 #include "sim/render/demo_scene.h"  // look_at
 #include "sim/world/experimenter.h"
@@ -62,16 +65,21 @@ Session::Session(Protocol protocol, SessionOptions options, std::unique_ptr<Sess
     }
   }
   const int n_obj = static_cast<int>(objects_.size()), n_blk = static_cast<int>(blocks_.size());
+  auto add = [&](int o, int b, std::int64_t t) { schedule_.push_back({o, b, t, false}); };
   if (protocol_.order == TrialOrder::RoundRobin) {
     for (std::int64_t t = 0; t < protocol_.trials; ++t)
       for (int o = 0; o < n_obj; ++o)
-        for (int b = 0; b < n_blk; ++b) schedule_.push_back({o, b, t});
+        for (int b = 0; b < n_blk; ++b) add(o, b, t);
   } else {
     for (int o = 0; o < n_obj; ++o)
       for (int b = 0; b < n_blk; ++b)
-        for (std::int64_t t = 0; t < protocol_.trials; ++t) schedule_.push_back({o, b, t});
+        for (std::int64_t t = 0; t < protocol_.trials; ++t) add(o, b, t);
   }
-  looked_.assign(objects_.size(), false);
+  if (protocol_.look_first) {  // at each object's first trial
+    std::vector<bool> looks(objects_.size(), false);
+    for (TrialRef& t : schedule_)
+      if (!looks[t.object]) t.look = looks[t.object] = true;
+  }
   progress_.trials_total = static_cast<std::int64_t>(schedule_.size());
   start(std::move(binding));
 }
@@ -94,6 +102,8 @@ void Session::start(std::unique_ptr<SessionBinding> binding) {
     s.operator_prompt = options_.operator_prompt;
     s.wam_bus_monitor = options_.wam_bus_monitor;
     binding = make_session_binding(options_.binding, s);
+    own_worlds_ = options_.binding == "sim";
+    own_world_settings_ = s;
   }
   if (options_.transcript) {
     options_.transcript->context = {"", "", "start", -1, 0};
@@ -101,6 +111,7 @@ void Session::start(std::unique_ptr<SessionBinding> binding) {
   }
   binding_ = std::move(binding);
   robot_ = &binding_->robot();
+  transcript_ = options_.transcript;
   check_sensors();
   // The empty table, before the experimenter puts anything on it.
   robot_->wait(0.06);
@@ -109,7 +120,17 @@ void Session::start(std::unique_ptr<SessionBinding> binding) {
     if (!frames.empty()) background_ = std::move(frames.back());
   }
   discard_buffers();
+  if (own_worlds_) {
+    clock_ns_ = robot_->now_ns();
+    sim_seconds_ = double(clock_ns_) * 1e-9;  // not asked of the binding: a transcript would record the query
+    // Forked now, before any packet leaves the session, while no other thread can be inside the
+    // simulation's code (trial_workers.h).
+    const int n = int(std::min<std::size_t>(std::size_t(std::max(options_.workers, 1)), schedule_.size()));
+    if (n > 1) workers_ = std::make_unique<TrialWorkers>(n, schedule_.size(), [this](std::size_t u) { return run_own_world_unit(u); });
+  }
 }
+
+int Session::workers() const { return workers_ ? workers_->size() : 0; }
 
 // Every sensor the protocol records must exist on the binding, before anything moves.
 void Session::check_sensors() const {
@@ -150,47 +171,104 @@ void Session::discard_buffers() {
 bool Session::next(RecordedInteraction& out) {
   while (ready_.empty()) {
     if (next_trial_ >= schedule_.size()) return false;
-    const TrialRef t = schedule_[next_trial_];
-    if (run_trial(t)) {
-      looked_[t.object] = true;
-      for (auto& r : pending_) ready_.push_back(std::move(r));
-      pending_.clear();
-      ++next_trial_;
-      ++progress_.trials_done;
-      attempt_ = 0;
-    } else {
-      pending_.clear();
-      ++progress_.failed_attempts;
-      if (++attempt_ > protocol_.grasp_retries) {
-        // Given up: the trial is left out (nothing of it is emitted) and the session goes on, so
-        // one object the hand cannot hold does not cost the whole run; it is counted and named.
-        progress_.skipped.push_back(objects_[t.object].spec.name + "/" + std::to_string(t.trial) + " (" +
-                                    blocks_[t.block].name + ")");
-        ++next_trial_;
-        attempt_ = 0;
-      }
-    }
-    progress_.sim_seconds = binding_->simulated_seconds();
+    if (workers_) take_unit(workers_->take(next_trial_));
+    else if (own_worlds_) take_unit(run_own_world_unit(next_trial_));
+    else take_unit(run_unit(schedule_[next_trial_]));
   }
   out = std::move(ready_.front());
   ready_.pop_front();
   return true;
 }
 
-bool Session::run_trial(const TrialRef& t) {
+void Session::take_unit(UnitResult r) {
+  if (own_worlds_) {
+    shift_clock(r, clock_ns_, sim_seconds_);
+    clock_ns_ += r.end_ns;
+    sim_seconds_ += r.sim_seconds;
+    if (options_.transcript)
+      std::move(r.events.begin(), r.events.end(), std::back_inserter(options_.transcript->events));
+  }
+  rethrow_unit_error(r);
+  progress_.failed_attempts += r.failed_attempts;
+  if (r.skipped.empty()) ++progress_.trials_done;
+  else progress_.skipped.push_back(std::move(r.skipped));
+  progress_.sim_seconds = own_worlds_ ? sim_seconds_ : r.sim_seconds;
+  for (auto& x : r.interactions) ready_.push_back(std::move(x));
+  ++next_trial_;
+}
+
+std::uint64_t Session::trial_seed(const TrialRef& t, int attempt) const {
+  return mix(mix(mix(mix(options_.seed, t.object), t.block), t.trial), attempt);
+}
+
+UnitResult Session::run_own_world_unit(std::size_t u) {
+  UnitResult r;
+  try {
+    SessionBindingSettings s = own_world_settings_;
+    // Its own world and sensor noise: seeded from the trial's identity (the attempts' seeds are
+    // 0, 1, 2, ...; this one is past any attempt count).
+    s.seed = trial_seed(schedule_[u], -1);
+    std::unique_ptr<SessionBinding> b = make_session_binding(options_.binding, s);
+    if (options_.transcript) {
+      unit_transcript_ = RobotTranscript{};
+      b = make_recording_binding(std::move(b), &unit_transcript_);
+      unit_transcript_.events.clear();  // its Start: the session's is the one it began with
+      transcript_ = &unit_transcript_;
+    }
+    binding_ = std::move(b);
+    robot_ = &binding_->robot();
+    r = run_unit(schedule_[u]);
+  } catch (const std::invalid_argument& e) {
+    r.error = UnitResult::Error::InvalidArgument, r.error_message = e.what();
+  } catch (const std::exception& e) {
+    r.error = UnitResult::Error::Runtime, r.error_message = e.what();
+  }
+  if (options_.transcript) r.events = std::move(unit_transcript_.events);
+  return r;
+}
+
+UnitResult Session::run_unit(const TrialRef& t) {
+  UnitResult r;
+  std::vector<RecordedInteraction> look;
+  for (attempt_ = 0;; ++attempt_) {
+    const bool ok = run_trial(t, look);
+    if (ok) {
+      r.interactions = std::move(look);
+      std::move(pending_.begin(), pending_.end(), std::back_inserter(r.interactions));
+      break;
+    }
+    ++r.failed_attempts;
+    pending_.clear();
+    if (attempt_ >= protocol_.grasp_retries) {
+      // Given up: the trial is left out (nothing of it but its look is emitted) and the session
+      // goes on, so one object the hand cannot hold does not cost the whole run; it is counted and named.
+      r.interactions = std::move(look);
+      r.skipped = objects_[t.object].spec.name + "/" + std::to_string(t.trial) + " (" + blocks_[t.block].name + ")";
+      break;
+    }
+  }
+  pending_.clear();
+  attempt_ = 0;
+  r.sim_seconds = binding_->simulated_seconds();
+  r.end_ns = robot_->now_ns();
+  return r;
+}
+
+bool Session::run_trial(const TrialRef& t, std::vector<RecordedInteraction>& look) {
   const auto& object = objects_[t.object].spec;
-  trial_seed_ = mix(mix(mix(mix(options_.seed, t.object), t.block), t.trial), attempt_);
+  trial_seed_ = trial_seed(t, attempt_);
   set_context(t, "reset");
   binding_->reset_trial(object, blocks_[t.block], trial_seed_);
   binding_->set_cameras_active(false);
   discard_buffers();
-  if (protocol_.look_first && !looked_[t.object]) {
-    // A still frame of the object on the table, the arm at its ready pose, for visual models.
-    const ProtocolStep look{"look", {SensorKind::Rgbd}};
+  if (t.look && look.empty()) {
+    // A still frame of the object on the table, the arm at its ready pose, for visual models:
+    // taken once, before anything moved, so a failed grasp later in the attempt leaves it valid.
+    const ProtocolStep step{"look", {SensorKind::Rgbd}};
     bool ok = true;
-    // Marked done in next() only when the trial completes: a failed attempt discards what it
-    // recorded, its look included, so the next attempt looks again.
-    run_step(look, t, trial_seed_, ok, false);
+    run_step(step, t, trial_seed_, ok, false);
+    look.push_back(std::move(pending_.back()));
+    pending_.pop_back();
   }
   const bool whole = !protocol_.record_trial.empty();
   const ProtocolStep trial_step{"trial", protocol_.record_trial};
@@ -250,12 +328,15 @@ void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_
   } else {
     throw std::invalid_argument("unknown behaviour '" + b + "'");
   }
-  if (!step.record.empty()) pending_.push_back(collect(step, t, start));
+  if (step.record.empty()) return;
+  pending_.push_back(collect(step, t, start));
+  // One still frame: a wait that starts on a frame time has two.
+  if (b == "look" && pending_.back().rgbd.size() > 1) pending_.back().rgbd.erase(pending_.back().rgbd.begin(), pending_.back().rgbd.end() - 1);
 }
 
 void Session::set_context(const TrialRef& t, const std::string& behaviour) {
-  if (!options_.transcript) return;
-  options_.transcript->context = {objects_[t.object].spec.name, blocks_[t.block].name, behaviour,
+  if (!transcript_) return;
+  transcript_->context = {objects_[t.object].spec.name, blocks_[t.block].name, behaviour,
                                   t.block * std::int64_t(protocol_.trials) + t.trial, attempt_};
 }
 

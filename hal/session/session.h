@@ -7,16 +7,27 @@
 // or object by object. Every object is tried with every block. A trial whose grasp fails (block
 // or object) is repeated with a fresh seed, at most Protocol::grasp_retries times; interactions
 // are released only when their trial completes, so a failed attempt leaves nothing behind. A
-// trial that still fails is skipped (SessionProgress::skipped) and the session goes on.
+// trial that still fails is skipped (SessionProgress::skipped) and the session goes on. An
+// object's look (Protocol::look_first) is taken at the start of its first scheduled trial, once,
+// and kept even if that trial's grasps then fail.
 //
 // Knowledge: behaviours get the experimenter's marks and the object's size and colour from the
 // object-set file (what the person running the thesis's robot knew), never the world's state.
 // Ground truth (block inside at the end of the behaviour, the object's label) is filled into the
 // separate `truth` fields for evaluation only.
 //
+// Worlds of their own (the sim binding the session makes itself): every trial runs in a world
+// built fresh for it (session_unit.h), seeded from the session seed and the trial's identity,
+// and the session clock is continued across trials by shifting each trial's times. So a trial
+// depends on nothing that ran before it, and SessionOptions::workers > 1 runs trials in that many
+// worker processes (trial_workers.h) with the same bytes out, in protocol order. Other bindings
+// (wam:*, a binding given by the caller such as the replay binding) are one robot for the whole
+// session: trials run one after another on it, in this process.
+//
 // Determinism: the trial seed is SplitMix64 of (session seed, object, block, trial, attempt);
-// everything is simulated time; same protocol and seed give the same interactions, bit for bit.
-// Cameras render only while a behaviour records rgbd or camera. Not thread-safe.
+// everything is simulated time; same protocol and seed give the same interactions, bit for bit,
+// for any number of workers. Cameras render only while a behaviour records rgbd or camera. Not
+// thread-safe.
 //
 // Bindings (SessionOptions::binding, hal/session/session_binding.h): "sim" (default),
 // "wam:emulated" (the WAM driver over the emulated CAN bus, the world's arm its joints, cameras
@@ -44,6 +55,10 @@
 
 namespace grounded::hal {
 
+struct SessionUnit;  // session_unit.h
+struct UnitResult;
+class TrialWorkers;  // trial_workers.h
+
 struct SessionOptions {
   std::uint64_t seed = 1;
   int trials = -1;                 // >= 0 overrides Protocol::trials
@@ -56,6 +71,9 @@ struct SessionOptions {
   // Set: every command given to the binding and every answer read from it is appended here,
   // tagged with the trial and behaviour (robot_transcript.h); the binding sees the same calls.
   RobotTranscript* transcript = nullptr;
+  // Worker processes for the trials, where each trial has a world of its own (the sim binding
+  // the session makes); ignored elsewhere. The results are the same for any count.
+  int workers = 1;
 };
 
 struct InteractionTruth {           // evaluation only: never given to a learning node
@@ -107,17 +125,25 @@ class Session {
   const std::vector<sim::LabelledObject>& objects() const { return objects_; }
   // A colour frame of the empty table before anything was placed (a background for cropping).
   const RgbdSample& background() const { return background_; }
+  // The binding the session runs on; with worlds of their own, the one of the trial run last in
+  // this process (the one that took the background, when trials run in workers).
   SessionBinding& binding() { return *binding_; }
+  // Worker processes running trials (0: trials run in this process).
+  int workers() const;
 
  private:
-  struct TrialRef { int object = 0, block = 0; std::int64_t trial = 0; };
-  bool run_trial(const TrialRef& t);  // false: a grasp failed (attempt to be repeated)
+  using TrialRef = SessionUnit;
+  UnitResult run_unit(const TrialRef& t);        // on binding_; exceptions propagate
+  UnitResult run_own_world_unit(std::size_t u);  // in a world made for it; exceptions in the result
+  void take_unit(UnitResult r);                  // into ready_, progress_ and the transcript
+  bool run_trial(const TrialRef& t, std::vector<RecordedInteraction>& look);  // false: a grasp failed
   void run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_t seed, bool& grasp_ok, bool whole_trial_cameras);
   RecordedInteraction collect(const ProtocolStep& step, const TrialRef& t, std::int64_t start_ns);
   void discard_buffers();
-  void set_context(const TrialRef& t, const std::string& behaviour);  // of options_.transcript
+  void set_context(const TrialRef& t, const std::string& behaviour);  // of transcript_
   void start(std::unique_ptr<SessionBinding> binding);
   void check_sensors() const;
+  std::uint64_t trial_seed(const TrialRef& t, int attempt) const;
 
   // The experimenter's marks: where they put the object and the block, which is all the
   // behaviours may know of where things are (never the world's poses).
@@ -131,7 +157,6 @@ class Session {
   std::vector<sim::BlockSpec> blocks_;
   std::vector<TrialRef> schedule_;
   std::size_t next_trial_ = 0;
-  std::vector<bool> looked_;
   std::unique_ptr<SessionBinding> binding_;
   Robot* robot_ = nullptr;  // binding_'s
   std::deque<RecordedInteraction> ready_;
@@ -140,7 +165,16 @@ class Session {
   SessionProgress progress_;
   int attempt_ = 0;
   std::uint64_t trial_seed_ = 0;
-  bool trial_has_grasp_assist_ = false;
+
+  // Worlds of their own (session_unit.h): how each trial's binding is made, and the session
+  // clock and simulated seconds at the end of the last trial taken.
+  bool own_worlds_ = false;
+  SessionBindingSettings own_world_settings_;
+  std::int64_t clock_ns_ = 0;
+  double sim_seconds_ = 0;
+  RobotTranscript unit_transcript_;          // a trial's transcript, before it is shifted
+  RobotTranscript* transcript_ = nullptr;    // where set_context() writes the context
+  std::unique_ptr<TrialWorkers> workers_;
 };
 
 }  // namespace grounded::hal

@@ -113,7 +113,10 @@ class SessionNode : public Node {
         .param_list("behaviour_params", ParamKind::StringList, nlohmann::json::array(),
                     "behaviour options that differ from the defaults, as behaviour.field=value (e.g. "
                     "shake.duration_s=3, drop_block.settle_s=1); docs/hal.md lists the fields")
-        .param_bool("progress", true, "print trials done, rate and time left on stderr");
+        .param_bool("progress", true, "print trials done, rate and time left on stderr")
+        .param_int("workers", -1,
+                   "worker processes simulating trials on the sim binding (each trial has a world of its own, so "
+                   "the streams are the same for any count); -1: the run's --threads", -1, 256);
   }
 
   Status open(Context& ctx) override {
@@ -127,6 +130,8 @@ class SessionNode : public Node {
       o.binding = binding_of(ctx);
       if (o.binding.rfind("wam:", 0) == 0 && o.binding != "wam:emulated") o.operator_prompt = terminal_prompt();
       if (ctx.output_wired("commands")) o.transcript = &transcript_;
+      const auto workers = ctx.param_json("workers").get<std::int64_t>();
+      o.workers = workers < 0 ? ctx.threads() : int(workers);
       session_ = std::make_unique<hal::Session>(std::move(p), o);
       started_ = std::chrono::steady_clock::now();
       return {};

@@ -1,0 +1,20 @@
+// UnitResult to bytes and back, for the pipe between a session's worker processes and the
+// session (trial_workers.h). Images, audio and proprioception go as raw bytes: both ends are
+// the same binary on the same machine, so no portable format is needed, only an exact one.
+#pragma once
+
+#include "hal/session/session_unit.h"
+#include "sim/render/frame_pool.h"
+
+namespace grounded::hal {
+
+// Writes `r` to the file descriptor (blocking until all of it is written). Throws
+// std::runtime_error if the write fails (the reader went away).
+void write_unit(int fd, const UnitResult& r);
+
+// Reads one UnitResult, its images in memory from `frames` (which recycles the memory of images
+// released since, instead of faulting fresh pages in for every trial). Returns false at end of
+// file before its first byte; throws std::runtime_error for a short or malformed record.
+bool read_unit(int fd, UnitResult& r, sim::FramePool& frames);
+
+}  // namespace grounded::hal
