@@ -23,10 +23,15 @@ void check_hsv_range(const HsvRange& r, const std::string& what) {
   if (r.v_min > r.v_max) throw std::invalid_argument(what + ": v_min > v_max");
 }
 
-cv::Mat colour_mask(const cv::Mat& bgr, const HsvRange& r) {
+cv::Mat hsv_image(const cv::Mat& bgr) {
   if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("colour image: expected a non-empty CV_8UC3 BGR image");
   cv::Mat hsv;
   cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+  return hsv;
+}
+
+cv::Mat hsv_mask(const cv::Mat& hsv, const HsvRange& r) {
+  if (hsv.empty() || hsv.type() != CV_8UC3) throw std::invalid_argument("HSV image: expected a non-empty CV_8UC3 image");
   cv::Mat mask;
   if (r.h_min <= r.h_max) {
     cv::inRange(hsv, cv::Scalar(r.h_min, r.s_min, r.v_min), cv::Scalar(r.h_max, r.s_max, r.v_max), mask);
@@ -38,6 +43,8 @@ cv::Mat colour_mask(const cv::Mat& bgr, const HsvRange& r) {
   }
   return mask;
 }
+
+cv::Mat colour_mask(const cv::Mat& bgr, const HsvRange& r) { return hsv_mask(hsv_image(bgr), r); }
 
 Blob largest_blob(const cv::Mat& mask, int min_area) {
   if (mask.type() != CV_8UC1) throw std::invalid_argument("mask: expected CV_8UC1");
@@ -63,13 +70,13 @@ Blob largest_blob(const cv::Mat& mask, int min_area) {
   best.area = stats.at<int>(best_label, cv::CC_STAT_AREA);
   best.box = cv::Rect(stats.at<int>(best_label, cv::CC_STAT_LEFT), stats.at<int>(best_label, cv::CC_STAT_TOP),
                       stats.at<int>(best_label, cv::CC_STAT_WIDTH), stats.at<int>(best_label, cv::CC_STAT_HEIGHT));
-  best.mask = labels == best_label;
-  // Exact integer sums (not OpenCV's centroids, whose summation order may vary).
+  // Exact integer sums (not OpenCV's centroids, whose summation order may vary), over the
+  // blob's own pixels inside its box.
   int64_t sx = 0, sy = 0;
   for (int y = best.box.y; y < best.box.y + best.box.height; ++y) {
-    const uint8_t* row = best.mask.ptr<uint8_t>(y);
+    const int* row = labels.ptr<int>(y);
     for (int x = best.box.x; x < best.box.x + best.box.width; ++x)
-      if (row[x]) sx += x, sy += y;
+      if (row[x] == best_label) sx += x, sy += y;
   }
   best.x = double(sx) / best.area;
   best.y = double(sy) / best.area;

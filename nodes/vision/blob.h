@@ -30,13 +30,15 @@ void check_hsv_range(const HsvRange& range, const std::string& what);
 
 // CV_8UC1 mask (255 inside the range) of a CV_8UC3 BGR image.
 cv::Mat colour_mask(const cv::Mat& bgr, const HsvRange& range);
+// The same in two steps, for several ranges on one image: convert once, mask per range.
+cv::Mat hsv_image(const cv::Mat& bgr);                        // CV_8UC3 OpenCV HSV
+cv::Mat hsv_mask(const cv::Mat& hsv, const HsvRange& range);  // what colour_mask(bgr, range) gives
 
 struct Blob {
   bool found = false;
   double x = 0.0, y = 0.0;  // centroid, pixels (column, row) of the pixel centres
   int area = 0;             // pixels
   cv::Rect box;             // bounding box
-  cv::Mat mask;             // CV_8UC1, 255 on the blob's pixels only (same size as the input mask)
 };
 
 // The largest 8-connected component of `mask` with at least `min_area`

@@ -54,11 +54,12 @@ const std::vector<FeatureObservation>& ColorBlobTracker::update(const cv::Mat& b
                                 (mode ? " has a depth image, earlier frames had none" : " has no depth image, earlier frames had one"));
   depth_mode_ = mode;
   current_.assign(options_.features.size(), {});
+  const cv::Mat hsv = hsv_image(bgr);  // once for every feature (the conversion costs more than a mask)
   for (size_t f = 0; f < options_.features.size(); ++f) {
     const auto& feature = options_.features[f];
     State& s = state_[f];
     FeatureObservation& o = current_[f];
-    const Blob blob = largest_blob(colour_mask(bgr, feature.range), options_.min_area);
+    const Blob blob = largest_blob(hsv_mask(hsv, feature.range), options_.min_area);
     if (blob.found) {
       if (!s.seen) s.expected = feature.expected_area > 0 ? feature.expected_area : double(blob.area);
       s.seen = true;

@@ -1,0 +1,81 @@
+// Speed of the colour tracker (vision.ColorBlobTracker, the most time-consuming node of a
+// chapter-5 run after the session): one 640x480 ZCam frame with three features (hand, block,
+// object), and its parts — the BGR -> HSV conversion, one range mask, the largest blob of a mask.
+// The frame is drawn from fixed shapes, so runs are comparable.
+//   bench_vision --benchmark_filter=Tracker   a whole update (three features)
+// Memory: a loop of nothing but updates frees each frame's ~6 MB of images at the top of the heap,
+// which glibc then hands back to the kernel and faults in again next time (on the development VM
+// that tripled the time); in a run the engine's other allocations keep that memory in the heap.
+// main() sets the trim threshold so the bench measures the run's case.
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "nodes/vision/blob.h"
+#include "nodes/vision/color_blob_tracker.h"
+
+namespace {
+
+using namespace grounded::vision;
+
+// A table-coloured frame with a red block, a blue bucket and a grey hand, and some texture so
+// that the masks are not trivially empty rows.
+cv::Mat frame() {
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(90, 120, 150));
+  for (int y = 0; y < img.rows; y += 8) cv::line(img, {0, y}, {img.cols - 1, y}, cv::Scalar(80, 110, 140));
+  cv::rectangle(img, cv::Rect(260, 200, 140, 120), cv::Scalar(200, 60, 20), cv::FILLED);  // object (blue)
+  cv::circle(img, {330, 230}, 14, cv::Scalar(20, 20, 210), cv::FILLED);                   // block (red)
+  cv::rectangle(img, cv::Rect(300, 60, 70, 90), cv::Scalar(40, 200, 230), cv::FILLED);    // hand (yellow)
+  return img;
+}
+
+BlobTrackerOptions three_features() {
+  BlobTrackerOptions o;
+  o.features = {{"hand", HsvRange{20, 35, 100, 255, 100, 255}},
+                {"block", HsvRange{170, 10, 120, 255, 80, 255}},  // wraps around red
+                {"object", HsvRange{100, 130, 120, 255, 80, 255}}};
+  return o;
+}
+
+void BM_TrackerUpdate(benchmark::State& state) {
+  const cv::Mat img = frame();
+  ColorBlobTracker tracker(three_features());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracker.update(img).data());
+    if (tracker.frames() >= 1000) tracker.finish();  // keeps the history bounded
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TrackerUpdate)->Unit(benchmark::kMillisecond);
+
+void BM_HsvConversion(benchmark::State& state) {
+  const cv::Mat img = frame();
+  for (auto _ : state) benchmark::DoNotOptimize(hsv_image(img).data);
+}
+BENCHMARK(BM_HsvConversion)->Unit(benchmark::kMillisecond);
+
+void BM_RangeMask(benchmark::State& state) {
+  const cv::Mat hsv = hsv_image(frame());
+  const HsvRange red{170, 10, 120, 255, 80, 255};
+  for (auto _ : state) benchmark::DoNotOptimize(hsv_mask(hsv, red).data);
+}
+BENCHMARK(BM_RangeMask)->Unit(benchmark::kMillisecond);
+
+void BM_LargestBlob(benchmark::State& state) {
+  const cv::Mat mask = hsv_mask(hsv_image(frame()), HsvRange{100, 130, 120, 255, 80, 255});
+  for (auto _ : state) benchmark::DoNotOptimize(largest_blob(mask).area);
+}
+BENCHMARK(BM_LargestBlob)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
