@@ -44,7 +44,7 @@ double FlowCap::max_flow_in(const cv::Rect& box) const {
   return hi;
 }
 
-void FlowCap::compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& raw) {
+void FlowCap::compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& raw, const ParallelFor& parallel) {
   flow_.clear();
   const cv::Rect frame(0, 0, gray.cols, gray.rows);
   std::vector<cv::Rect> regions;
@@ -58,15 +58,17 @@ void FlowCap::compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& 
       regions.push_back(cv::Rect(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m) & frame);
     }
   }
-  for (const cv::Rect& r : regions) {
-    if (r.width < 2 || r.height < 2) continue;
-    const cv::Mat flow = farneback_flow(prev_gray_(r), gray(r), options_);
+  std::erase_if(regions, [](const cv::Rect& r) { return r.width < 2 || r.height < 2; });
+  flow_.assign(regions.size(), {});
+  const auto one = [&](std::size_t i) {
+    const cv::Mat flow = farneback_flow(prev_gray_(regions[i]), gray(regions[i]), options_);
     std::vector<cv::Mat> xy;
     cv::split(flow, xy);
-    FlowField field{r, {}};
-    cv::magnitude(xy[0], xy[1], field.magnitude);
-    flow_.push_back(std::move(field));
-  }
+    flow_[i].where = regions[i];
+    cv::magnitude(xy[0], xy[1], flow_[i].magnitude);
+  };
+  if (parallel && regions.size() > 1) parallel(regions.size(), one);
+  else for (std::size_t i = 0; i < regions.size(); ++i) one(i);
 }
 
 void FlowCap::reset() {
@@ -76,7 +78,8 @@ void FlowCap::reset() {
   prev_out_.clear();
 }
 
-std::vector<Eigen::VectorXd> FlowCap::update(const cv::Mat& bgr, const std::vector<RawPosition>& raw) {
+std::vector<Eigen::VectorXd> FlowCap::update(const cv::Mat& bgr, const std::vector<RawPosition>& raw,
+                                             const ParallelFor& parallel) {
   if (bgr.empty() || bgr.type() != CV_8UC3) throw std::invalid_argument("image: expected a non-empty CV_8UC3 BGR image");
   for (size_t f = 0; f < raw.size(); ++f)
     for (Eigen::Index c = 0; c < raw[f].position.size(); ++c)
@@ -94,7 +97,7 @@ std::vector<Eigen::VectorXd> FlowCap::update(const cv::Mat& bgr, const std::vect
   }
   if (gray.size() != prev_gray_.size()) throw std::invalid_argument("image: size changed within an interaction");
   if (raw.size() != prev_raw_.size()) throw std::invalid_argument("positions: feature count changed within an interaction");
-  compute_flow(gray, raw);
+  compute_flow(gray, raw, parallel);
   std::vector<Eigen::VectorXd> out(raw.size());
   for (size_t f = 0; f < raw.size(); ++f) {
     const Eigen::VectorXd& prev = prev_out_[f];

@@ -27,6 +27,8 @@
 // count. Not thread-safe: one FlowCap per stream.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -65,10 +67,18 @@ class FlowCap {
   // iterations < 1, poly_n not 5 or 7, poly_sigma <= 0).
   explicit FlowCap(FlowCapOptions options = {});
 
+  // Runs body(0) ... body(n - 1), in any order and on any threads (the node passes the engine's
+  // parallel_for); empty: one after another here.
+  using ParallelFor = std::function<void(std::size_t n, const std::function<void(std::size_t)>& body)>;
+
   // The corrected positions of every feature for this frame (same order and
   // dims as `raw`). Throws std::invalid_argument for a non-BGR image, a size
-  // change within an interaction, or a feature count / dims change.
-  std::vector<Eigen::VectorXd> update(const cv::Mat& bgr, const std::vector<RawPosition>& raw);
+  // change within an interaction, or a feature count / dims change. With
+  // roi_margin >= 0 the features' regions are independent flow problems and
+  // go to `parallel`; each is computed exactly as alone, so the result does
+  // not depend on it.
+  std::vector<Eigen::VectorXd> update(const cv::Mat& bgr, const std::vector<RawPosition>& raw,
+                                      const ParallelFor& parallel = {});
 
   // The largest flow magnitude (px) inside `box` of the last flow field; 0
   // before the second frame.
@@ -80,7 +90,7 @@ class FlowCap {
   const FlowCapOptions& options() const { return options_; }
 
  private:
-  void compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& raw);
+  void compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& raw, const ParallelFor& parallel);
 
   FlowCapOptions options_;
   // The last flow magnitudes: one field over the whole frame, or one per feature region

@@ -96,7 +96,13 @@ class FlowCapNode : public Node {
                          int(table.values(0, f.bh)));
         raw.push_back(std::move(r));
       }
-      const auto out = cap_->update(ctx.input<data::Image>("image").bgr, raw);
+      // The features' flow regions on the run's threads (the same bytes on any count).
+      const auto on_threads = [&ctx](std::size_t n, const std::function<void(std::size_t)>& body) {
+        ctx.parallel_for(n, 1, [&](std::size_t b, std::size_t e) {
+          for (std::size_t i = b; i < e; ++i) body(i);
+        });
+      };
+      const auto out = cap_->update(ctx.input<data::Image>("image").bgr, raw, on_threads);
       split_.add_frame(ctx);
       rows_.push_back(out);
       return {};

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <thread>
+
 #include "nodes/vision/color_blob_tracker.h"
 #include "nodes/vision/flow_cap.h"
 #include "tests/nodes/vision/synthetic.h"
@@ -84,6 +87,43 @@ TEST(FlowCap, FlowAroundTheBlobsOnlyGivesTheSameTrack) {
       if (t > 0) EXPECT_NEAR(roi.max_flow[t], whole.max_flow[t], 0.5) << "frame " << t;
     }
   }
+}
+
+TEST(FlowCap, RegionsOnOtherThreadsGiveTheSameBytes) {
+  // Two features (the moving block and a still patch of the grid): with roi_margin the regions
+  // are separate flow problems; run on two threads, last first, the output is bit for bit the
+  // serial one.
+  const FlowCap::ParallelFor reversed_on_threads = [](std::size_t n, const std::function<void(std::size_t)>& body) {
+    std::vector<std::thread> threads;
+    for (std::size_t i = n; i-- > 0;) threads.emplace_back(body, i);
+    for (auto& t : threads) t.join();
+  };
+  auto run = [&](bool parallel) {
+    FlowCapOptions fo;
+    fo.roi_margin = 64;
+    FlowCap cap(fo);
+    std::vector<double> out;
+    int calls = 0;
+    const FlowCap::ParallelFor counted = [&](std::size_t n, const std::function<void(std::size_t)>& body) {
+      ++calls;
+      reversed_on_threads(n, body);
+    };
+    for (int t = 0; t < 8; ++t) {
+      const cv::Point at(60 + 5 * t, 100);
+      const cv::Mat img = frame(at, false);
+      const std::vector<RawPosition> raw{{Eigen::Vector2d(at.x, at.y), cv::Rect(at.x - 25, at.y - 25, 51, 51)},
+                                         {Eigen::Vector2d(250, 180), cv::Rect(230, 160, 40, 40)}};
+      for (const auto& p : cap.update(img, raw, parallel ? counted : FlowCap::ParallelFor{})) out.push_back(p(0)), out.push_back(p(1));
+      out.push_back(cap.max_flow_in(raw[0].box));
+      out.push_back(cap.max_flow_in(raw[1].box));
+    }
+    if (parallel) EXPECT_EQ(calls, 7) << "every frame after the first has two regions";
+    return out;
+  };
+  const std::vector<double> serial = run(false), parallel = run(true);
+  ASSERT_EQ(serial.size(), parallel.size());
+  for (std::size_t i = 0; i < serial.size(); ++i) EXPECT_EQ(serial[i], parallel[i]) << i;
+  EXPECT_GT(serial[serial.size() - 2], 1.0) << "the block moved: its region has flow";
 }
 
 TEST(FlowCap, CapIsOneAndAHalfTimesTheLargestFlow) {
