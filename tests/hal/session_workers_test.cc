@@ -52,15 +52,18 @@ std::uint64_t content_hash(const RecordedInteraction& r) {
   x.bytes(r.behaviour.data(), r.behaviour.size());
   x.value(r.trial), x.value(r.attempt), x.value(r.seed), x.value(r.end_ns - r.start_ns);
   for (const auto& f : r.rgbd) x.value(f.time_ns - r.start_ns), x.mat(f.colour), x.mat(f.depth);
-  x.value(r.audio.time_ns - r.start_ns);
+  x.value(r.audio.time_ns - r.start_ns), x.value(r.audio.sample_rate);
   x.bytes(r.audio.samples.data(), r.audio.samples.size() * sizeof(std::int16_t));
   for (const auto& p : r.proprio) {
     x.value(p.time_ns - r.start_ns);
-    x.bytes(p.q.data(), sizeof(double) * std::size_t(p.q.size()));
-    x.bytes(p.tau.data(), sizeof(double) * std::size_t(p.tau.size()));
+    for (const Eigen::VectorXd* v : {&p.q, &p.dq, &p.tau, &p.hand}) x.bytes(v->data(), sizeof(double) * std::size_t(v->size()));
   }
-  x.value(r.truth.block_inside);
+  for (const auto& [name, c] : r.colours) x.bytes(name.data(), name.size()), x.value(c);
+  x.value(r.grasp_assist_engaged);
+  x.bytes(r.truth.label.data(), r.truth.label.size());
+  x.value(r.truth.known), x.value(r.truth.block_inside), x.value(r.truth.block_off_table);
   x.bytes(r.truth.object_pose.matrix().data(), 16 * sizeof(double));
+  x.bytes(r.truth.block_position.data(), 3 * sizeof(double));
   return x.h;
 }
 
