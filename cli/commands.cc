@@ -1,5 +1,6 @@
 #include "cli/commands.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -163,6 +164,14 @@ void Commands::run(bool replay) {
   // 4-object chapter-5 run: 32.3 s with it, 29.2 s without on one thread; 28.2 s and 23.3 s on
   // two, on the 2-core VM). Results do not depend on it.
   cv::setNumThreads(0);
+  // Images of ~0.3-1.2 MB are made and freed for every frame by every vision node. glibc hands
+  // freed memory at the top of the heap back to the kernel past a threshold that adapts to a
+  // few MB, and the next frame faults it in again; with the simulation in worker processes the
+  // graph's process does little else, and a 3-trial chapter-5 run on two threads took 198 s,
+  // its tracking 4.7x slower than on one thread. Kept in the heap (below 256 MB free at the top,
+  // and frames never mmapped on their own): 121 s, the same bytes.
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, 256 << 20);
   struct sigaction action {};
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);
