@@ -1,6 +1,5 @@
 #include "cli/commands.h"
 
-#include <malloc.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -16,6 +15,7 @@
 #include "engine/registry.h"
 #include "engine/suggest.h"
 #include "engine/version.h"
+#include "sim/render/frame_pool.h"
 
 namespace grounded::cli {
 
@@ -168,10 +168,9 @@ void Commands::run(bool replay) {
   // freed memory at the top of the heap back to the kernel past a threshold that adapts to a
   // few MB, and the next frame faults it in again; with the simulation in worker processes the
   // graph's process does little else, and a 3-trial chapter-5 run on two threads took 198 s,
-  // its tracking 4.7x slower than on one thread. Kept in the heap (below 256 MB free at the top,
-  // and frames never mmapped on their own): 121 s, the same bytes.
-  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  ::mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // its tracking 4.7x slower than on one thread. Kept in the heap (up to 256 MB free at the top,
+  // frames never mmapped on their own): 121 s, the same bytes.
+  sim::keep_freed_memory_in_heap(std::size_t{256} << 20);
   struct sigaction action {};
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);

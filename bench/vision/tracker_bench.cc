@@ -6,14 +6,14 @@
 // Memory: a loop of nothing but updates frees each frame's ~6 MB of images at the top of the heap,
 // which glibc then hands back to the kernel and faults in again next time (on the development VM
 // that tripled the time); in a run the engine's other allocations keep that memory in the heap.
-// main() sets the trim threshold so the bench measures the run's case.
+// main() keeps freed memory in the heap (sim::keep_freed_memory_in_heap) as grounded run does.
 #include <benchmark/benchmark.h>
-#include <malloc.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include "nodes/vision/blob.h"
 #include "nodes/vision/color_blob_tracker.h"
+#include "sim/render/frame_pool.h"
 
 namespace {
 
@@ -71,8 +71,7 @@ BENCHMARK(BM_LargestBlob)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 int main(int argc, char** argv) {
-  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  grounded::sim::keep_freed_memory_in_heap(std::size_t{1} << 30);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -171,8 +171,15 @@ void Session::discard_buffers() {
 bool Session::next(RecordedInteraction& out) {
   while (ready_.empty()) {
     if (next_trial_ >= schedule_.size()) return false;
-    if (workers_) take_unit(workers_->take(next_trial_));
-    else if (own_worlds_) take_unit(run_own_world_unit(next_trial_));
+    if (workers_) {
+      UnitResult r;
+      try {
+        r = workers_->take(next_trial_);
+      } catch (const std::runtime_error& e) {  // the worker died or wrote nonsense: say which trial
+        throw std::runtime_error("trial " + trial_name(schedule_[next_trial_]) + ": " + e.what());
+      }
+      take_unit(std::move(r));
+    } else if (own_worlds_) take_unit(run_own_world_unit(next_trial_));
     else take_unit(run_unit(schedule_[next_trial_]));
   }
   out = std::move(ready_.front());
@@ -195,6 +202,10 @@ void Session::take_unit(UnitResult r) {
   progress_.sim_seconds = own_worlds_ ? sim_seconds_ : r.sim_seconds;
   for (auto& x : r.interactions) ready_.push_back(std::move(x));
   ++next_trial_;
+}
+
+std::string Session::trial_name(const TrialRef& t) const {
+  return objects_[t.object].spec.name + "/" + std::to_string(t.trial) + " (" + blocks_[t.block].name + ")";
 }
 
 std::uint64_t Session::trial_seed(const TrialRef& t, int attempt) const {
@@ -243,7 +254,7 @@ UnitResult Session::run_unit(const TrialRef& t) {
       // Given up: the trial is left out (nothing of it but its look is emitted) and the session
       // goes on, so one object the hand cannot hold does not cost the whole run; it is counted and named.
       r.interactions = std::move(look);
-      r.skipped = objects_[t.object].spec.name + "/" + std::to_string(t.trial) + " (" + blocks_[t.block].name + ")";
+      r.skipped = trial_name(t);
       break;
     }
   }
@@ -330,8 +341,10 @@ void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_
   }
   if (step.record.empty()) return;
   pending_.push_back(collect(step, t, start));
-  // One still frame: a wait that starts on a frame time has two.
-  if (b == "look" && pending_.back().rgbd.size() > 1) pending_.back().rgbd.erase(pending_.back().rgbd.begin(), pending_.back().rgbd.end() - 1);
+  // The look is one still frame (look_first's and the novel-object protocols' step alike): a
+  // wait that starts on a frame time has two, the last is kept.
+  auto& frames = pending_.back().rgbd;
+  if (b == "look" && frames.size() > 1) frames.erase(frames.begin(), frames.end() - 1);
 }
 
 void Session::set_context(const TrialRef& t, const std::string& behaviour) {

@@ -144,6 +144,7 @@ class Session {
   void start(std::unique_ptr<SessionBinding> binding);
   void check_sensors() const;
   std::uint64_t trial_seed(const TrialRef& t, int attempt) const;
+  std::string trial_name(const TrialRef& t) const;  // "object/trial (block)"
 
   // The experimenter's marks: where they put the object and the block, which is all the
   // behaviours may know of where things are (never the world's poses).

@@ -1,7 +1,6 @@
 #include "hal/session/trial_workers.h"
 
 #include <fcntl.h>
-#include <malloc.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -47,11 +46,9 @@ TrialWorkers::TrialWorkers(int workers, std::size_t units, RunUnit run) : units_
 }
 
 void TrialWorkers::serve(int worker, int workers, std::size_t units, const RunUnit& run, int fd) {
-  // A unit's frames (hundreds of megabytes) are freed together once written: kept in the heap
-  // rather than handed back to the kernel, the next unit's frames reuse them instead of faulting
-  // fresh pages in (which on the development VM costs more than rendering them).
-  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // A unit's frames (hundreds of megabytes) are freed together once written: kept in the heap,
+  // the next unit's frames reuse them instead of faulting fresh pages in.
+  sim::keep_freed_memory_in_heap(std::size_t{1} << 30);
   int status = 0;
   try {
     for (std::size_t u = std::size_t(worker); u < units; u += std::size_t(workers)) {
@@ -74,22 +71,29 @@ UnitResult TrialWorkers::take(std::size_t unit) {
   bool got = false;
   try {
     got = read_unit(w.fd, r, frames_);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string(e.what()) + ": " + why_ended(w));
+  } catch (const UnitRecordCutShort& e) {  // it died part-way
+    throw std::runtime_error(std::string(e.what()) + ": " + why_ended(w, false));
+  } catch (const std::exception& e) {       // unreadable: it may still be writing
+    throw std::runtime_error(std::string(e.what()) + ": " + why_ended(w, true));
   }
   if (!got) throw std::runtime_error("session worker " + std::to_string(unit % workers_.size()) +
-                                     " ended before its unit " + std::to_string(unit) + ": " + why_ended(w));
+                                     " ended before its unit " + std::to_string(unit) + ": " + why_ended(w, false));
   ++next_;
   return r;
 }
 
-std::string TrialWorkers::why_ended(Worker& w) {
+std::string TrialWorkers::why_ended(Worker& w, bool still_writing) {
+  if (w.pid <= 0) return "ended";
+  // A worker whose record could not be read may be blocked writing the rest: stop it rather than
+  // wait for it. One whose pipe reached its end is exiting: wait for its status.
+  if (still_writing) ::kill(w.pid, SIGKILL);
   int status = 0;
-  if (w.pid > 0 && ::waitpid(w.pid, &status, 0) == w.pid) {
-    w.pid = -1;
-    if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
-    if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
+  while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
   }
+  w.pid = -1;
+  if (still_writing) return "its record could not be read, so it was stopped";
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
   return "ended";
 }
 

@@ -45,7 +45,7 @@ class TrialWorkers {
     int fd = -1;  // read end of its pipe
   };
   [[noreturn]] static void serve(int worker, int workers, std::size_t units, const RunUnit& run, int fd);
-  std::string why_ended(Worker& w);
+  std::string why_ended(Worker& w, bool still_writing);  // reaps it (stopping it first if still writing)
   void end_all();
 
   std::vector<Worker> workers_;

@@ -15,7 +15,6 @@ constexpr std::uint64_t kMagic = 0x31544E5555524724ull;  // "$GRUUNT1": catches 
 class Writer {
  public:
   explicit Writer(int fd) : fd_(fd) { buf_.reserve(kBuffer); }
-  ~Writer() = default;
 
   template <typename T>
   void put(const T& v) {
@@ -128,7 +127,7 @@ class Reader {
       if (r < 0) throw std::runtime_error(std::string("reading a session worker's recording: ") + std::strerror(errno));
       if (r == 0) {
         if (at_start && got == 0) return false;
-        throw std::runtime_error("a session worker's recording ended part-way (the worker died)");
+        throw UnitRecordCutShort("a session worker's recording ended part-way (the worker died)");
       }
       got += std::size_t(r);
     }

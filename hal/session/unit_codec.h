@@ -3,6 +3,8 @@
 // the same binary on the same machine, so no portable format is needed, only an exact one.
 #pragma once
 
+#include <stdexcept>
+
 #include "hal/session/session_unit.h"
 #include "sim/render/frame_pool.h"
 
@@ -12,9 +14,17 @@ namespace grounded::hal {
 // std::runtime_error if the write fails (the reader went away).
 void write_unit(int fd, const UnitResult& r);
 
+// What read_unit throws when the pipe ends inside a record (the writer died part-way); other
+// failures (a malformed record, a read error) are plain std::runtime_error.
+class UnitRecordCutShort : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Reads one UnitResult, its images in memory from `frames` (which recycles the memory of images
 // released since, instead of faulting fresh pages in for every trial). Returns false at end of
-// file before its first byte; throws std::runtime_error for a short or malformed record.
+// file before its first byte; throws UnitRecordCutShort for a short record, std::runtime_error
+// for a malformed one.
 bool read_unit(int fd, UnitResult& r, sim::FramePool& frames);
 
 }  // namespace grounded::hal

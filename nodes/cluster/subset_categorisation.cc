@@ -90,10 +90,6 @@ Unified unify(const std::vector<std::vector<int>>& labelings, const UnifyOptions
   return {r.labels, r.method, r.k, r.anmi};
 }
 
-void serial_for(std::size_t n, const std::function<void(std::size_t)>& body) {
-  for (std::size_t i = 0; i < n; ++i) body(i);
-}
-
 std::vector<StudyRun> run_categorisations(const std::vector<CombinationData>& data, int n_objects,
                                           const std::vector<std::vector<std::vector<int>>>& subsets,
                                           const StudyOptions& options, const ParallelFor& parallel) {

@@ -21,6 +21,8 @@
 // thread only.
 #pragma once
 
+#include "nodes/data/parallel_for.h"
+
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
@@ -88,9 +90,8 @@ struct StudyRun {
   Unified unified;
 };
 
-// Runs body(i) for every i in [0, n); may use any threads.
-using ParallelFor = std::function<void(std::size_t n, const std::function<void(std::size_t)>& body)>;
-void serial_for(std::size_t n, const std::function<void(std::size_t)>& body);
+using grounded::ParallelFor;  // nodes/data/parallel_for.h
+using grounded::serial_for;
 
 // subsets[r][c]: the interactions of combination c that run r uses (see
 // categorise_subset). The categorisations go through `parallel`; the

@@ -17,6 +17,7 @@
 #include "engine/node.h"
 #include "nodes/cluster/subset_categorisation.h"
 #include "nodes/data/cluster_node_util.h"
+#include "nodes/data/run_threads.h"
 #include "nodes/data/signals.h"
 #include "nodes/data/signals_node_util.h"
 #include "nodes/eval/agreement.h"
@@ -95,14 +96,6 @@ inline Inputs gather(const std::vector<Packet>& matrices, const std::vector<std:
   return in;
 }
 
-inline cluster::ParallelFor parallel(const Context& ctx) {
-  return [&ctx](std::size_t n, const std::function<void(std::size_t)>& body) {
-    ctx.parallel_for(n, 1, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) body(i);
-    });
-  };
-}
-
 inline int clusters_of(const std::vector<int>& labels) {
   std::set<int> c;
   for (int l : labels)
@@ -170,7 +163,7 @@ struct Study {
 };
 
 inline Study start_study(const Context& ctx, Inputs in) {
-  Study st{std::move(in), seeds(ctx), {}, parallel(ctx), {}};
+  Study st{std::move(in), seeds(ctx), {}, on_run_threads(ctx), {}};
   st.options = framework_options(ctx, st.seeds.learning);
   st.full = st.runs({cluster::all_interactions(st.in.data)})[0];
   return st;

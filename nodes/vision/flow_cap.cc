@@ -67,8 +67,7 @@ void FlowCap::compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& 
     flow_[i].where = regions[i];
     cv::magnitude(xy[0], xy[1], flow_[i].magnitude);
   };
-  if (parallel && regions.size() > 1) parallel(regions.size(), one);
-  else for (std::size_t i = 0; i < regions.size(); ++i) one(i);
+  parallel(regions.size(), one);
 }
 
 void FlowCap::reset() {

@@ -27,12 +27,12 @@
 // count. Not thread-safe: one FlowCap per stream.
 #pragma once
 
-#include <cstddef>
-#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+
+#include "nodes/data/parallel_for.h"
 
 namespace grounded::vision {
 
@@ -67,18 +67,14 @@ class FlowCap {
   // iterations < 1, poly_n not 5 or 7, poly_sigma <= 0).
   explicit FlowCap(FlowCapOptions options = {});
 
-  // Runs body(0) ... body(n - 1), in any order and on any threads (the node passes the engine's
-  // parallel_for); empty: one after another here.
-  using ParallelFor = std::function<void(std::size_t n, const std::function<void(std::size_t)>& body)>;
-
   // The corrected positions of every feature for this frame (same order and
   // dims as `raw`). Throws std::invalid_argument for a non-BGR image, a size
   // change within an interaction, or a feature count / dims change. With
   // roi_margin >= 0 the features' regions are independent flow problems and
-  // go to `parallel`; each is computed exactly as alone, so the result does
-  // not depend on it.
+  // go to `parallel` (nodes/data/parallel_for.h); each is computed exactly as
+  // alone, so the result does not depend on it.
   std::vector<Eigen::VectorXd> update(const cv::Mat& bgr, const std::vector<RawPosition>& raw,
-                                      const ParallelFor& parallel = {});
+                                      const ParallelFor& parallel = serial_for);
 
   // The largest flow magnitude (px) inside `box` of the last flow field; 0
   // before the second frame.

@@ -3,6 +3,7 @@
 // output; one corrected Track per interaction.
 #include "engine/registry.h"
 #include "nodes/data/image.h"
+#include "nodes/data/run_threads.h"
 #include "nodes/data/signals.h"
 #include "nodes/data/signals_node_util.h"
 #include "nodes/data/table.h"
@@ -97,12 +98,7 @@ class FlowCapNode : public Node {
         raw.push_back(std::move(r));
       }
       // The features' flow regions on the run's threads (the same bytes on any count).
-      const auto on_threads = [&ctx](std::size_t n, const std::function<void(std::size_t)>& body) {
-        ctx.parallel_for(n, 1, [&](std::size_t b, std::size_t e) {
-          for (std::size_t i = b; i < e; ++i) body(i);
-        });
-      };
-      const auto out = cap_->update(ctx.input<data::Image>("image").bgr, raw, on_threads);
+      const auto out = cap_->update(ctx.input<data::Image>("image").bgr, raw, on_run_threads(ctx));
       split_.add_frame(ctx);
       rows_.push_back(out);
       return {};

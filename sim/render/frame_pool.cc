@@ -1,5 +1,8 @@
 #include "sim/render/frame_pool.h"
 
+#include <malloc.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -144,5 +147,10 @@ cv::Mat FramePool::make(int rows, int cols, int type) {
 }
 
 std::size_t FramePool::free_bytes() const { return allocator_ ? allocator_->free_bytes() : 0; }
+
+void keep_freed_memory_in_heap(std::size_t free_bytes) {
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: a 1.2 MB frame is never an mmap of its own
+  ::mallopt(M_TRIM_THRESHOLD, static_cast<int>(std::min<std::size_t>(free_bytes, std::size_t{1} << 30)));
+}
 
 }  // namespace grounded::sim

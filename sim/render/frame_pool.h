@@ -35,4 +35,11 @@ class FramePool {
   Allocator* allocator_;  // deletes itself once the pool and every frame it made are gone
 };
 
+// The same cost for frames a pool does not make (every image a vision node allocates, a trial's
+// frames freed together): tells glibc to serve images from the heap (not one mmap each) and to
+// keep up to `free_bytes` freed at the heap's top instead of handing it back to the kernel after
+// every frame, to be faulted in again for the next. Process-wide; a program calls it once at start
+// (grounded run, the session's worker processes, the benchmarks).
+void keep_freed_memory_in_heap(std::size_t free_bytes);
+
 }  // namespace grounded::sim

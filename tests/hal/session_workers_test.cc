@@ -11,6 +11,9 @@
 #include "hal/session/protocol.h"
 #include "hal/session/robot_transcript.h"
 #include "hal/session/session.h"
+#include "hal/session/trial_workers.h"
+
+#include <csignal>
 
 namespace grounded::hal {
 namespace {
@@ -139,6 +142,26 @@ TEST(SessionWorkers, ATrialsErrorIsThrownAsItWouldBeInProcess) {
   EXPECT_EQ(a, "unknown behaviour 'dance'");
   EXPECT_EQ(b, a);
   EXPECT_EQ(in_workers, in_process);
+}
+
+TEST(TrialWorkers, AWorkerThatDiesIsAnErrorNamingItsUnitAndHowItEnded) {
+  // Two workers: unit 0 comes back; the worker of unit 1 is killed before it writes anything.
+  TrialWorkers workers(2, 3, [](std::size_t u) {
+    if (u == 1) ::raise(SIGKILL);
+    UnitResult r;
+    r.end_ns = std::int64_t(u) + 1;
+    r.skipped = "unit " + std::to_string(u);
+    return r;
+  });
+  EXPECT_EQ(workers.take(0).skipped, "unit 0");
+  try {
+    workers.take(1);
+    ADD_FAILURE() << "a dead worker's unit was taken";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("session worker 1 ended before its unit 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("killed by signal 9"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ TEST(FlowCap, RegionsOnOtherThreadsGiveTheSameBytes) {
   // Two features (the moving block and a still patch of the grid): with roi_margin the regions
   // are separate flow problems; run on two threads, last first, the output is bit for bit the
   // serial one.
-  const FlowCap::ParallelFor reversed_on_threads = [](std::size_t n, const std::function<void(std::size_t)>& body) {
+  const ParallelFor reversed_on_threads = [](std::size_t n, const std::function<void(std::size_t)>& body) {
     std::vector<std::thread> threads;
     for (std::size_t i = n; i-- > 0;) threads.emplace_back(body, i);
     for (auto& t : threads) t.join();
@@ -104,7 +104,7 @@ TEST(FlowCap, RegionsOnOtherThreadsGiveTheSameBytes) {
     FlowCap cap(fo);
     std::vector<double> out;
     int calls = 0;
-    const FlowCap::ParallelFor counted = [&](std::size_t n, const std::function<void(std::size_t)>& body) {
+    const ParallelFor counted = [&](std::size_t n, const std::function<void(std::size_t)>& body) {
       ++calls;
       reversed_on_threads(n, body);
     };
@@ -113,7 +113,7 @@ TEST(FlowCap, RegionsOnOtherThreadsGiveTheSameBytes) {
       const cv::Mat img = frame(at, false);
       const std::vector<RawPosition> raw{{Eigen::Vector2d(at.x, at.y), cv::Rect(at.x - 25, at.y - 25, 51, 51)},
                                          {Eigen::Vector2d(250, 180), cv::Rect(230, 160, 40, 40)}};
-      for (const auto& p : cap.update(img, raw, parallel ? counted : FlowCap::ParallelFor{})) out.push_back(p(0)), out.push_back(p(1));
+      for (const auto& p : cap.update(img, raw, parallel ? counted : ParallelFor(serial_for))) out.push_back(p(0)), out.push_back(p(1));
       out.push_back(cap.max_flow_in(raw[0].box));
       out.push_back(cap.max_flow_in(raw[1].box));
     }
