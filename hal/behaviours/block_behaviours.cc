@@ -1,5 +1,6 @@
 #include "hal/behaviours/block_behaviours.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -30,6 +31,8 @@ PositionResult position_above(Robot& robot, const Eigen::Vector2d& object_xy, co
   r.span = {"position_above", robot.now_ns(), 0};
   std::mt19937_64 rng(o.seed);
   r.drop_point = object_xy + where.sample(rng);
+  // Drawn after the drop point, so a level release (tilt 0) draws the same points as before.
+  r.tilt = std::uniform_real_distribution<double>(-o.release_tilt, o.release_tilt)(rng);
   Arm& arm = robot.arm();
   const Eigen::Isometry3d now = arm.grasp_pose();
   // Keep the current palm orientation's yaw: palm y in the world's xy plane.
@@ -40,7 +43,19 @@ PositionResult position_above(Robot& robot, const Eigen::Vector2d& object_xy, co
   const Eigen::Vector3d here = now.translation();
   arm.move_linear(palm_down_at({here.x(), here.y(), std::max(here.z(), o.drop_height)}, yaw), rise_s);
   robot.wait(rise_s);
-  arm.move_linear(palm_down_at({r.drop_point.x(), r.drop_point.y(), o.drop_height}, yaw), o.move_s - rise_s);
+  const Eigen::Isometry3d level = palm_down_at({r.drop_point.x(), r.drop_point.y(), o.drop_height}, yaw);
+  const Eigen::Vector3d lean_axis(std::cos(yaw), std::sin(yaw), 0);
+  Eigen::Isometry3d target = level;
+  // At the edge of the workspace (chapter 4's drops reach 20 cm past the object) a leaning palm
+  // may be out of reach: lean half as far, then not at all (the level pose fails as it always did).
+  for (const double share : {1.0, 0.5, 0.0}) {
+    target.linear() = Eigen::AngleAxisd(share * r.tilt, lean_axis) * level.linear();
+    if (share == 0.0 || arm.reachable(target)) {
+      r.tilt *= share;
+      break;
+    }
+  }
+  arm.move_linear(target, o.move_s - rise_s);
   robot.wait(o.move_s - rise_s);
   r.span.end_ns = robot.now_ns();
   return r;

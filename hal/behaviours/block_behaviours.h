@@ -37,13 +37,24 @@ GraspResult grasp_block(Robot& robot, const Eigen::Vector2d& block_xy, const Gra
 struct PositionAboveOptions {
   double drop_height = 0.42;  // m: the same for every trial and object (thesis ch5); clears the tallest object
   double move_s = 2.5;        // s: straight-line move of the grasp point there
-  std::uint64_t seed = 0;     // the drop point's draw (one draw per call)
+  // rad: the most the palm leans, about the fingers' closing direction (palm y), at the drop point;
+  // each call draws a lean uniformly in [-release_tilt, release_tilt]; 0 releases level. A block
+  // held by friction between opposed fingertips pivots about the line through its contacts, so a
+  // real hand lets it go at some angle. Released level a cube lands flat and stays on any flat
+  // base it hits, where the thesis's blocks "fell beside" a non-container (sections 4.3.1, 5.3):
+  // on chapter 5's flipped objects the small block stays on top in 20 of 30 drops level, 6 of 30
+  // at this default (29 degrees); the upright containers take it in 28 of 30 either way.
+  double release_tilt = 0.5;
+  std::uint64_t seed = 0;     // the drop point's and the lean's draws (one of each per call)
 };
 struct PositionResult {
   BehaviourSpan span;
   Eigen::Vector2d drop_point{0, 0};  // world x, y of the grasp point
+  double tilt = 0;                   // rad: the palm's lean at the drop point (PositionAboveOptions;
+                                     // halved or dropped where the drawn lean is out of reach)
 };
-// Rises to drop_height, then moves in a straight line above object_xy + an offset drawn from `where`.
+// Rises to drop_height, then moves in a straight line above object_xy + an offset drawn from `where`,
+// leaning the palm by the drawn tilt on the way.
 PositionResult position_above(Robot& robot, const Eigen::Vector2d& object_xy, const DropPointDistribution& where,
                               const PositionAboveOptions& options = {});
 

@@ -40,7 +40,11 @@ void oscillate(Robot& robot, const Eigen::VectorXd& amplitudes, double frequency
 
 struct WaveOptions {
   int times = 4;               // back-and-forth cycles (thesis ch6: four)
-  double period_s = 1.5;       // s per cycle
+  // s per cycle. Brisk, as the thesis's Fig. 6.3 calls it shaking: about 0.8 g at the hand, so a
+  // block lying on a flipped object's flat base slides off (it needs mu g, 0.45-0.65 g) while the
+  // walls of a container keep one inside; J1 peaks at 1.85 rad/s (the WAM allows 2). At 1.5 s
+  // (0.27 g) a cube rode on the flipped bases through the whole wave.
+  double period_s = 0.85;
   double shoulder_amplitude = 0.25;  // rad on J1: about +-15 cm at the hand
   double command_period_s = 0.01;
 };

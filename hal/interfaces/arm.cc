@@ -47,6 +47,12 @@ Eigen::VectorXd Arm::solve_checked(const Eigen::Isometry3d& target, const std::s
   return *q;
 }
 
+bool Arm::reachable(const Eigen::Isometry3d& target) const {
+  if (!target.translation().allFinite() || !target.linear().allFinite()) return false;
+  const std::optional<Eigen::VectorXd> q = inverse_kinematics(target);
+  return q && checker_.within_positions(*q);
+}
+
 void Arm::move_cartesian(const Eigen::Isometry3d& target, double max_speed) {
   checker_.check_speed(max_speed, "Arm::move_cartesian");
   do_move_joints(solve_checked(target, "Arm::move_cartesian"), max_speed);

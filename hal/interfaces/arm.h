@@ -41,6 +41,9 @@ class Arm {
   virtual JointState joint_state() const = 0;
   // The grasp point (between the fingertips) in the world, from the measured joints.
   virtual Eigen::Isometry3d grasp_pose() const = 0;
+  // Whether the grasp point can be put at `target`: inverse kinematics finds joints within the
+  // position limits. Commands nothing.
+  bool reachable(const Eigen::Isometry3d& target) const;
   // Whether the last joint or Cartesian move has arrived (every joint within `tolerance` rad).
   virtual bool at_target(double tolerance = 0.01) const = 0;
 

@@ -55,6 +55,13 @@ void LimitChecker::check_positions(const Eigen::VectorXd& q, const std::string& 
       refuse(what, limits_, i, "position", q[i], "rad", limits_.lower[i], limits_.upper[i]);
 }
 
+bool LimitChecker::within_positions(const Eigen::VectorXd& q) const {
+  if (q.size() != limits_.lower.size()) return false;
+  for (Eigen::Index i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i]) || q[i] < limits_.lower[i] || q[i] > limits_.upper[i]) return false;
+  return true;
+}
+
 void LimitChecker::check_velocities(const Eigen::VectorXd& dq, const std::string& what) const {
   check_size(dq, what);
   for (Eigen::Index i = 0; i < dq.size(); ++i)

@@ -34,6 +34,8 @@ class LimitChecker {
   // Each throws std::invalid_argument("<what>: joint 3 (j3) position 3.2 rad outside [-2.8, 2.8]")
   // on a wrong size, a non-finite value or a value beyond the limit. `what` names the command.
   void check_positions(const Eigen::VectorXd& q, const std::string& what) const;
+  // The same test as check_positions, answered instead of thrown.
+  bool within_positions(const Eigen::VectorXd& q) const;
   void check_velocities(const Eigen::VectorXd& dq, const std::string& what) const;
   void check_torques(const Eigen::VectorXd& tau, const std::string& what) const;
   // A scalar speed applied to every joint (a joint move's speed cap).

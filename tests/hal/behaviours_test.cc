@@ -2,13 +2,16 @@
 // the behaviours see only the HAL and the experimenter's marks).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <string>
 
 #include "hal/behaviours/block_behaviours.h"
 #include "hal/behaviours/object_behaviours.h"
 #include "hal/behaviours/push_wave.h"
+#include "hal/session/protocol.h"
 #include "hal/sim/sim_robot.h"
 #include "sim/world/experimenter.h"
 #include "tests/hal/sim_trial.h"
@@ -76,6 +79,77 @@ namespace grounded::hal {
 namespace {
 
 // Chapter 5's object behaviours on a rim-grasped bucket (the sim needs the grasp assist for it).
+// The release's lean: drawn from the seed within +-release_tilt, about the fingers' closing
+// direction; 0 keeps the palm level.
+TEST(Behaviours, PositionAboveLeansThePalmByTheDrawnTilt) {
+  const auto palm_lean = [](Robot& robot) {
+    const Eigen::Vector3d palm_z = robot.arm().grasp_pose().linear().col(2);
+    return std::acos(std::clamp(-palm_z.z(), -1.0, 1.0));
+  };
+  double tilts[2];
+  for (int level = 0; level < 2; ++level) {
+    Trial t("red_bucket", 31);
+    ASSERT_TRUE(grasp_block(*t.robot, t.block_mark()).grasped);
+    PositionAboveOptions o;
+    o.seed = 5;
+    if (level) o.release_tilt = 0;
+    const PositionResult p = position_above(*t.robot, t.object_mark(), DropPointDistribution::ch5(0.24), o);
+    tilts[level] = p.tilt;
+    EXPECT_LE(std::abs(p.tilt), o.release_tilt);
+    EXPECT_NEAR(palm_lean(*t.robot), std::abs(p.tilt), 0.03);
+    EXPECT_GT(t.block().z(), 0.30) << "the block was lost on the way";
+  }
+  EXPECT_GT(std::abs(tilts[0]), 0.01) << "seed 5 drew no lean";
+  EXPECT_EQ(tilts[1], 0.0);
+  PositionAboveOptions again;
+  again.seed = 5;
+  Trial t("red_bucket", 31);
+  ASSERT_TRUE(grasp_block(*t.robot, t.block_mark()).grasped);
+  EXPECT_EQ(position_above(*t.robot, t.object_mark(), DropPointDistribution::ch5(0.24), again).tilt, tilts[0]);
+}
+
+// Where a leaning palm is out of reach (chapter 4's farthest drop points) the lean is halved or
+// dropped, not refused: the same seed's lean in reach and at the edge of the workspace.
+TEST(Behaviours, PositionAboveLeansLessWhereTheLeanIsOutOfReach) {
+  const Eigen::Vector2d near(0.55, -0.10), far(0.72, 0.04);
+  int reduced = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    double tilt[2];
+    for (int i = 0; i < 2; ++i) {
+      Trial t("red_bucket", 40);
+      ASSERT_TRUE(grasp_block(*t.robot, t.block_mark()).grasped);
+      PositionAboveOptions o;
+      o.seed = seed;
+      o.release_tilt = 1.0;
+      tilt[i] = position_above(*t.robot, i ? far : near, DropPointDistribution::ch5(0.24, 0.0), o).tilt;
+    }
+    EXPECT_TRUE(tilt[1] == tilt[0] || tilt[1] == tilt[0] / 2 || tilt[1] == 0) << tilt[0] << " became " << tilt[1];
+    reduced += tilt[1] != tilt[0];
+  }
+  EXPECT_GT(reduced, 0) << "every lean was in reach at the far point: the test does not test the fallback";
+}
+
+// Chapter 5's drop on the flipped objects: "during trials with non-containers the block fell on
+// the table" (thesis section 5.3). Released at the default lean it mostly does; released level it
+// stayed on the flat bases in 20 of 30 drops (measured by hand).
+TEST(Behaviours, Chapter5DropOnAFlippedObjectMostlyEndsOnTheTable) {
+  const char* names[] = {"red_bucket", "green_bucket", "purple_bucket", "wicker_basket", "metal_trash_can",
+                         "flower_pot", "styrofoam_bucket", "potpourri_basket", "car_trash_can", "bed_riser"};
+  int on_top = 0, drops = 0;
+  for (int i = 0; i < 10; ++i) {
+    Trial t(std::string(names[i]) + "/flipped", 300 + i);
+    const double width = std::max(t.spec.top.x(), t.spec.profile == sim::Profile::Rectangular ? t.spec.top.y() : 0.0);
+    if (!grasp_block(*t.robot, t.block_mark()).grasped) continue;
+    ++drops;
+    position_above(*t.robot, t.object_mark(), DropPointDistribution::ch5(width), PositionAboveOptions{.seed = 11u + i});
+    drop_block(*t.robot);
+    on_top += t.block().z() > 0.6 * t.spec.height ? 1 : 0;
+  }
+  std::printf("ch5 drop on flipped objects: %d of %d stayed on top\n", on_top, drops);
+  EXPECT_GE(drops, 9);
+  EXPECT_LE(on_top, 4);
+}
+
 TEST(Behaviours, GraspObjectMoveShakeFlipAndDropObject) {
   Trial t("red_bucket", 5, /*assist=*/true);
   const GraspResult g = grasp_object(*t.robot, t.object_mark(), t.spec.top.x(), t.spec.height);
@@ -168,8 +242,10 @@ TEST(Behaviours, WaveSwingsTheHeldObjectFourTimes) {
   t.robot->proprioception().drain();
   const double j1 = t.robot->arm().joint_state().q[0];
   const BehaviourSpan w = wave(*t.robot);
-  EXPECT_EQ(w.end_ns - w.start_ns, 6'000'000'000);  // 4 x 1.5 s
-  // From the measured J1: four swings out and back, about +-0.25 rad.
+  EXPECT_EQ(w.end_ns - w.start_ns, 3'400'000'000);  // 4 x 0.85 s
+  // From the measured J1: four swings out and back, about +-0.25 rad. The arm lags its commands
+  // (the last swing comes back after the behaviour returns), so read half a second on.
+  t.robot->wait(0.5);
   int crossings = 0;
   double lo = 0, hi = 0, previous = 0;
   for (const ProprioSample& p : t.robot->proprioception().drain()) {
@@ -182,9 +258,33 @@ TEST(Behaviours, WaveSwingsTheHeldObjectFourTimes) {
   EXPECT_EQ(crossings, 4);
   EXPECT_GT(hi, 0.2);
   EXPECT_LT(lo, -0.2);
-  t.robot->wait(0.5);
   EXPECT_LT((t.object() - held).norm(), 0.03) << "the object is not back where the wave started";
   EXPECT_GT(t.object().z(), 0.10) << "dropped while waving";
+}
+
+// Chapter 6's wave is brisk enough to throw a block off a flipped object's flat base, and the
+// walls of an upright container keep one inside. The block is put there by hand (the test's
+// experimenter), so the landing plays no part.
+TEST(Behaviours, WaveThrowsABlockOffAFlatBaseButNotOutOfAContainer) {
+  for (const bool flipped : {true, false}) {
+    Trial t(flipped ? "red_bucket/flipped" : "red_bucket", 8, /*assist=*/true);
+    const Eigen::Vector3d o = t.object();
+    Eigen::Isometry3d on = Eigen::Isometry3d::Identity();
+    // On top of the flipped bucket's base, or on the upright one's bottom (0.02 m: the block's half),
+    // 3 cm to the left of the centre: on the right the open fingers land on it and the grasp fails.
+    on.translation() = Eigen::Vector3d(o.x(), o.y() + 0.03, flipped ? t.spec.height + 0.021 : 0.03);
+    t.world.set_pose(t.experimenter.block_id(), on);
+    t.robot->wait(0.5);
+    ASSERT_GT(t.block().z(), flipped ? t.spec.height : 0.0);
+    ASSERT_TRUE(grasp_object(*t.robot, t.object_mark(), grasp_width(t.spec), t.spec.height).grasped);
+    wave(*t.robot);
+    t.robot->wait(0.5);
+    if (flipped)
+      EXPECT_LT(t.block().z(), 0.05) << "the block rode on the flipped base through the wave";
+    else
+      EXPECT_TRUE(t.world.block_inside(t.experimenter.object_id(), t.experimenter.block_id()))
+          << "the wave threw the block out of the container";
+  }
 }
 
 }  // namespace

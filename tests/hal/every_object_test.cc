@@ -42,7 +42,12 @@ Outcome run_behaviours(const sim::ObjectSpec& spec, bool with_block, std::uint64
   Outcome o;
   if (with_block) {
     o.block_grasped = grasp_block(robot, t.block_mark()).grasped;
-    position_above(robot, t.object_mark(), DropPointDistribution::ch5(grasp_width(spec), 0.0));  // over the centre
+    // Over the centre, let go level: this checks the object's shape takes a block in. (The
+    // protocols' leaning release bounces it out of the shallow bowl and off the bed riser's rim at
+    // times; tests/hal/behaviours_test.cc measures the rates.)
+    PositionAboveOptions level;
+    level.release_tilt = 0;
+    position_above(robot, t.object_mark(), DropPointDistribution::ch5(grasp_width(spec), 0.0), level);
     drop_block(robot);
     o.block_released = !robot.hand().grasp_succeeded();
     o.block_inside = t.world.block_inside(t.experimenter.object_id(), t.experimenter.block_id());
