@@ -50,7 +50,7 @@ PositionResult position_above(Robot& robot, const Eigen::Vector2d& object_xy, co
   // may be out of reach: lean half as far, then not at all (the level pose fails as it always did).
   for (const double share : {1.0, 0.5, 0.0}) {
     target.linear() = Eigen::AngleAxisd(share * r.tilt, lean_axis) * level.linear();
-    if (share == 0.0 || arm.reachable(target)) {
+    if (r.tilt == 0.0 || share == 0.0 || arm.reachable(target)) {
       r.tilt *= share;
       break;
     }

@@ -48,18 +48,20 @@ namespace {
 }
 }  // namespace
 
+Eigen::Index LimitChecker::first_position_outside(const Eigen::VectorXd& q) const {
+  for (Eigen::Index i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i]) || q[i] < limits_.lower[i] || q[i] > limits_.upper[i]) return i;
+  return -1;
+}
+
 void LimitChecker::check_positions(const Eigen::VectorXd& q, const std::string& what) const {
   check_size(q, what);
-  for (Eigen::Index i = 0; i < q.size(); ++i)
-    if (!std::isfinite(q[i]) || q[i] < limits_.lower[i] || q[i] > limits_.upper[i])
-      refuse(what, limits_, i, "position", q[i], "rad", limits_.lower[i], limits_.upper[i]);
+  const Eigen::Index i = first_position_outside(q);
+  if (i >= 0) refuse(what, limits_, i, "position", q[i], "rad", limits_.lower[i], limits_.upper[i]);
 }
 
 bool LimitChecker::within_positions(const Eigen::VectorXd& q) const {
-  if (q.size() != limits_.lower.size()) return false;
-  for (Eigen::Index i = 0; i < q.size(); ++i)
-    if (!std::isfinite(q[i]) || q[i] < limits_.lower[i] || q[i] > limits_.upper[i]) return false;
-  return true;
+  return q.size() == limits_.lower.size() && first_position_outside(q) < 0;
 }
 
 void LimitChecker::check_velocities(const Eigen::VectorXd& dq, const std::string& what) const {

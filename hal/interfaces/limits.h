@@ -43,6 +43,8 @@ class LimitChecker {
 
  private:
   void check_size(const Eigen::VectorXd& v, const std::string& what) const;
+  // The first joint whose position is not finite or outside its limits; -1 if none (q sized).
+  Eigen::Index first_position_outside(const Eigen::VectorXd& q) const;
   JointLimits limits_;
 };
 

@@ -304,4 +304,19 @@ double grasp_width(const sim::ObjectSpec& object) {
   return object.profile == sim::Profile::Round ? upper.x() : upper.y();
 }
 
+namespace {
+// The width of the object's upper edge that the ch5 drop-point spread is proportional to: the
+// rim upright, the former base flipped over.
+double upper_width(const sim::ObjectSpec& s) { return s.pose == sim::Pose::Upright ? s.top.x() : s.bottom.x(); }
+}  // namespace
+
+DropPointDistribution drop_points(const DropPointSpec& d, const sim::ObjectSpec& s) {
+  switch (d.kind) {
+    case DropPointSpec::Kind::Ch4: return DropPointDistribution::ch4();
+    case DropPointSpec::Kind::Ch5: return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
+    case DropPointSpec::Kind::Ch6: return DropPointDistribution::ch6();
+  }
+  return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
+}
+
 }  // namespace grounded::hal

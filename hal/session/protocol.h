@@ -115,4 +115,8 @@ bool contains(const ColourRange& range, const CameraHsv& colour);
 // object, the base of a flipped one; a round object's diameter, a rectangular one's y side.
 double grasp_width(const sim::ObjectSpec& object);
 
+// Where the protocol's position_above draws drop points over `object` (chapter 5's spread is
+// proportional to the width of the object's upper edge).
+DropPointDistribution drop_points(const DropPointSpec& spec, const sim::ObjectSpec& object);
+
 }  // namespace grounded::hal

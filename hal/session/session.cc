@@ -18,20 +18,6 @@ namespace {
 // Mixes one part of a trial's identity into its seed (SplitMix64's output function).
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return sim::mix64(h + 0x9E3779B97F4A7C15ull * v); }
 
-// The width of the object's upper edge (where the hand grasps it and what the ch5 drop-point
-// spread is proportional to): the rim upright, the former base flipped over.
-double upper_width(const sim::ObjectSpec& s) { return s.pose == sim::Pose::Upright ? s.top.x() : s.bottom.x(); }
-
-DropPointDistribution drop_points(const DropPointSpec& d, const sim::ObjectSpec& s) {
-  switch (d.kind) {
-    case DropPointSpec::Kind::Ch4: return DropPointDistribution::ch4();
-    case DropPointSpec::Kind::Ch5: return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
-    case DropPointSpec::Kind::Ch6: return DropPointDistribution::ch6();
-  }
-  return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
-}
-
-
 std::vector<sim::LabelledObject> select_objects(const Protocol& p) {
   auto all = names_a_file(p.object_set) ? sim::load_object_set(p.object_set) : sim::load_shipped_object_set(p.object_set);
   if (p.objects.empty()) return all;

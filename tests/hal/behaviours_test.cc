@@ -57,10 +57,9 @@ TEST(Behaviours, Chapter5DropLandsInsideAnUprightContainerAboutSeventyPercent) {
   int inside = 0, grasped = 0;
   for (int i = 0; i < trials; ++i) {
     Trial t(names[i % 10], 100 + i);
-    const double width = std::max(t.spec.top.x(), t.spec.profile == sim::Profile::Rectangular ? t.spec.top.y() : 0.0);
     if (!grasp_block(*t.robot, t.block_mark()).grasped) continue;
     ++grasped;
-    position_above(*t.robot, t.object_mark(), DropPointDistribution::ch5(width), PositionAboveOptions{.seed = 7u + i});
+    position_above(*t.robot, t.object_mark(), drop_points(DropPointSpec{}, t.spec), PositionAboveOptions{.seed = 7u + i});
     drop_block(*t.robot);
     inside += t.world.block_inside(t.experimenter.object_id(), t.experimenter.block_id()) ? 1 : 0;
   }
@@ -130,18 +129,18 @@ TEST(Behaviours, PositionAboveLeansLessWhereTheLeanIsOutOfReach) {
 }
 
 // Chapter 5's drop on the flipped objects: "during trials with non-containers the block fell on
-// the table" (thesis section 5.3). Released at the default lean it mostly does; released level it
-// stayed on the flat bases in 20 of 30 drops (measured by hand).
+// the table" (thesis section 5.3). Released at the default lean it mostly does (1 of these 10
+// stays on top); released level, 5 of these 10 stay (20 of 30 in a longer probe), which fails here.
 TEST(Behaviours, Chapter5DropOnAFlippedObjectMostlyEndsOnTheTable) {
   const char* names[] = {"red_bucket", "green_bucket", "purple_bucket", "wicker_basket", "metal_trash_can",
                          "flower_pot", "styrofoam_bucket", "potpourri_basket", "car_trash_can", "bed_riser"};
   int on_top = 0, drops = 0;
   for (int i = 0; i < 10; ++i) {
     Trial t(std::string(names[i]) + "/flipped", 300 + i);
-    const double width = std::max(t.spec.top.x(), t.spec.profile == sim::Profile::Rectangular ? t.spec.top.y() : 0.0);
     if (!grasp_block(*t.robot, t.block_mark()).grasped) continue;
     ++drops;
-    position_above(*t.robot, t.object_mark(), DropPointDistribution::ch5(width), PositionAboveOptions{.seed = 11u + i});
+    // The session's draw over a flipped object (graphs/protocols/ch5.yaml: sd 0.25 of the width).
+    position_above(*t.robot, t.object_mark(), drop_points(DropPointSpec{}, t.spec), PositionAboveOptions{.seed = 11u + i});
     drop_block(*t.robot);
     on_top += t.block().z() > 0.6 * t.spec.height ? 1 : 0;
   }

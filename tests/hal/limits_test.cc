@@ -51,6 +51,17 @@ TEST(LimitChecker, RefusesEachLimitNamingJointAndValue) {
             std::string::npos);
 }
 
+// within_positions answers what check_positions would refuse, without throwing.
+TEST(LimitChecker, WithinPositionsAnswersWhatCheckPositionsRefuses) {
+  const LimitChecker c(two_joints());
+  EXPECT_TRUE(c.within_positions(Eigen::Vector2d(1.0, 0.0)));  // inclusive, as check_positions
+  EXPECT_TRUE(c.within_positions(Eigen::Vector2d(-0.5, 1.5)));
+  EXPECT_FALSE(c.within_positions(Eigen::Vector2d(0.0, 2.5)));
+  EXPECT_FALSE(c.within_positions(Eigen::Vector2d(-1.1, 1.0)));
+  EXPECT_FALSE(c.within_positions(Eigen::Vector2d(NAN, 0.0)));
+  EXPECT_FALSE(c.within_positions(Eigen::Vector3d(0, 0, 0)));
+}
+
 TEST(LimitChecker, RejectsInconsistentLimits) {
   JointLimits l = two_joints();
   l.lower[1] = 3.0;
