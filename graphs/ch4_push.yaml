@@ -62,8 +62,9 @@ nodes:
   # --- what it looks like: one depth view per object, sparse coding, 1-NN -------------------
   - id: crop
     type: vision.ObjectCrop
-    # the ZCam's 8-bit depth image, as the thesis's inputs (Fig. 4.4); in metres every sparse code was 0
-    params: {emit: first, depth_units: grey}
+    # the ZCam's 8-bit depth image, as the thesis's inputs (Fig. 4.4); in metres every sparse code was 0.
+    # Its missing readings are black (0) in that image, as beyond the window: not filled.
+    params: {emit: first, depth_units: grey, fill_missing: false}
     inputs:
       image: {stream: rgb, where: {behaviour: look}}
       depth: {stream: depth, where: {behaviour: look}}
@@ -75,8 +76,9 @@ nodes:
     outputs: {rgb: novel_rgb, depth: novel_depth, background: novel_background, truth: novel_truth, commands: novel_commands}
   - id: novel_crop
     type: vision.ObjectCrop
-    # the ZCam's 8-bit depth image, as the thesis's inputs (Fig. 4.4); in metres every sparse code was 0
-    params: {emit: first, depth_units: grey}
+    # the ZCam's 8-bit depth image, as the thesis's inputs (Fig. 4.4); in metres every sparse code was 0.
+    # Its missing readings are black (0) in that image, as beyond the window: not filled.
+    params: {emit: first, depth_units: grey, fill_missing: false}
     inputs: {image: novel_rgb, depth: novel_depth, background: novel_background}
     outputs: {crop: novel_views}
   - id: visual_model

@@ -85,7 +85,9 @@ nodes:
     outputs: {projected: views_pca, projected_queries: novel_views_pca}
   - id: visual_model
     type: learn.Knn
-    params: {k: 3}
+    # ties to the nearest: the unified categories are numbers without an order, and with three
+    # neighbours in three categories the smallest number would win (nodes/learn/knn.h)
+    params: {k: 3, ties: nearest}
     inputs: {train: views_pca, train_labels: unified.k, queries: novel_views_pca}
     outputs: {labels: novel_predicted}
   - id: novel

@@ -46,7 +46,7 @@ std::vector<int> nearest_neighbors(const Eigen::MatrixXd& train, const Eigen::Re
 }
 
 std::vector<int> knn_predict(const Eigen::MatrixXd& train, std::span<const int> labels, const Eigen::MatrixXd& queries,
-                             int k) {
+                             int k, KnnTies ties) {
   if (labels.size() != std::size_t(train.rows()))
     throw std::invalid_argument("knn: " + std::to_string(labels.size()) + " labels for " +
                                 std::to_string(train.rows()) + " training rows");
@@ -58,14 +58,22 @@ std::vector<int> knn_predict(const Eigen::MatrixXd& train, std::span<const int> 
   check_finite(queries, "knn: queries");
   std::vector<int> out(static_cast<std::size_t>(queries.rows()));
   for (Eigen::Index q = 0; q < queries.rows(); ++q) {
-    std::map<int, int> votes;  // ordered: the first maximum is the smallest label
-    for (int i : nearest_neighbors(train, queries.row(q), k)) ++votes[labels[std::size_t(i)]];
-    int best = 0, best_votes = -1;
-    for (const auto& [label, n] : votes)
-      if (n > best_votes) {
+    // label -> (votes, rank of its nearest neighbour); ordered: the first maximum is the smallest label
+    std::map<int, std::pair<int, int>> votes;
+    const std::vector<int> nearest = nearest_neighbors(train, queries.row(q), k);
+    for (int rank = 0; rank < int(nearest.size()); ++rank) {
+      auto [it, added] = votes.try_emplace(labels[std::size_t(nearest[std::size_t(rank)])], 0, rank);
+      ++it->second.first;
+    }
+    int best = 0, best_votes = -1, best_rank = 0;
+    for (const auto& [label, tally] : votes) {
+      const auto [n, rank] = tally;
+      if (n > best_votes || (n == best_votes && ties == KnnTies::nearest && rank < best_rank)) {
         best = label;
         best_votes = n;
+        best_rank = rank;
       }
+    }
     out[std::size_t(q)] = best;
   }
   return out;

@@ -3,9 +3,14 @@
 //
 // Deterministic tie-breaking: neighbours are ordered by squared Euclidean
 // distance, equal distances by training row (lower first); the majority label
-// among the k nearest wins, equal votes go to the smallest label (as scipy's
-// mode in sklearn's KNeighborsClassifier; sklearn's order among equal
-// distances is not specified, so results agree with it when distances differ).
+// among the k nearest wins. Equal votes go (KnnTies) to the smallest label, as
+// scipy's mode in sklearn's KNeighborsClassifier does (sklearn's order among
+// equal distances is not specified, so results agree with it when distances
+// differ), or to the tied label whose nearest neighbour is nearest (MATLAB
+// fitcknn's BreakTies 'nearest'). The second is the one to use when labels
+// are names without an order, such as the categories a clustering numbered:
+// with three neighbours in three categories the smallest number would win
+// whichever is nearest.
 // Layout: rows are samples. Pure functions; safe to call from many threads.
 #pragma once
 
@@ -21,10 +26,12 @@ namespace grounded::learn {
 std::vector<int> nearest_neighbors(const Eigen::MatrixXd& train, const Eigen::Ref<const Eigen::RowVectorXd>& query,
                                    int k);
 
+enum class KnnTies { smallest_label, nearest };
+
 // Predicted label per query row. labels has one entry per training row.
 // Throws std::invalid_argument on mismatched sizes, k outside 1..rows, or
 // non-finite values (naming row and column).
 std::vector<int> knn_predict(const Eigen::MatrixXd& train, std::span<const int> labels, const Eigen::MatrixXd& queries,
-                             int k = 3);
+                             int k = 3, KnnTies ties = KnnTies::smallest_label);
 
 }  // namespace grounded::learn

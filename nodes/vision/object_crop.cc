@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -34,13 +36,44 @@ std::optional<ObjectCrop> crop_object(const cv::Mat& bgr, const cv::Mat& backgro
   const int u1 = std::clamp(int(std::ceil((blob.box.x + blob.box.width) * sx)), u0 + 1, depth.cols);
   const int v1 = std::clamp(int(std::ceil((blob.box.y + blob.box.height) * sy)), v0 + 1, depth.rows);
   out.depth_box = cv::Rect(u0, v0, u1 - u0, v1 - v0);
-  const cv::Mat region = depth(out.depth_box);
+  cv::Mat region = depth(out.depth_box).clone();
+  if (o.fill_missing) fill_missing_depth(region);
   if (region.size() == cv::Size(o.size, o.size)) {
-    out.depth = region.clone();
+    out.depth = region;
   } else {
     cv::resize(region, out.depth, cv::Size(o.size, o.size), 0, 0, cv::INTER_AREA);
   }
   return out;
+}
+
+void fill_missing_depth(cv::Mat& depth) {
+  if (depth.type() != CV_32FC1) throw std::invalid_argument("depth: expected CV_32FC1");
+  cv::Mat known = depth > 0.0f;  // 255 where a pixel holds a reading
+  std::vector<cv::Point> missing;
+  for (int v = 0; v < depth.rows; ++v)
+    for (int u = 0; u < depth.cols; ++u)
+      if (!known.at<uchar>(v, u)) missing.emplace_back(u, v);
+  if (missing.size() == depth.total()) return;  // nothing to fill from
+  std::vector<std::pair<cv::Point, float>> filled;
+  while (!missing.empty()) {
+    filled.clear();
+    std::vector<cv::Point> still;
+    for (const cv::Point& p : missing) {
+      double sum = 0.0;
+      int n = 0;
+      for (int v = std::max(p.y - 1, 0); v <= std::min(p.y + 1, depth.rows - 1); ++v)
+        for (int u = std::max(p.x - 1, 0); u <= std::min(p.x + 1, depth.cols - 1); ++u)
+          if (known.at<uchar>(v, u)) sum += depth.at<float>(v, u), ++n;
+      if (n > 0) filled.emplace_back(p, float(sum / n));
+      else still.push_back(p);
+    }
+    // written after the pass: a pixel filled in this pass does not feed its neighbours until the next
+    for (const auto& [p, value] : filled) {
+      depth.at<float>(p) = value;
+      known.at<uchar>(p) = 255;
+    }
+    missing.swap(still);
+  }
 }
 
 Eigen::RowVectorXd flatten_crop(const cv::Mat& crop) {

@@ -35,6 +35,9 @@ class ObjectCropNode : public Node {
         .param_int("threshold", 30, "per-channel colour difference (0..255) counted as foreground", 0, 255)
         .param_int("min_area", 50, "smallest foreground blob (px)", 1)
         .param_int("size", 30, "output side in pixels", 1, 1024)
+        .param_bool("fill_missing", true,
+                    "fill missing depth readings (0) from the neighbouring readings before scaling "
+                    "(nodes/vision/object_crop.h); false: a missing reading counts as 0 m")
         .param_enum("emit", {"every", "first"}, "every",
                     "every: a crop for every frame with a foreground; first: only the first per interaction")
         .param_int("margin", 8, "colour_crop only: pixels added around the box on each side", 0, 10000)
@@ -49,6 +52,7 @@ class ObjectCropNode : public Node {
     options_.threshold = ctx.param<int>("threshold");
     options_.min_area = ctx.param<int>("min_area");
     options_.size = ctx.param<int>("size");
+    options_.fill_missing = ctx.param<bool>("fill_missing");
     first_only_ = ctx.param<std::string>("emit") == "first";
     grey_ = ctx.param<std::string>("depth_units") == "grey";
     near_ = ctx.param<double>("near_m");

@@ -7,3 +7,5 @@ grounded_add_test(test_chapters SOURCES chapters_test.cc LIBS grounded_engine gr
 add_dependencies(test_chapters grounded)
 # Chapter 5's follow-up graphs (ch5_experience, ch5_robustness) on the data a tiny ch5_multimodal run saved.
 grounded_add_test(test_ch5_followups SOURCES ch5_followups_test.cc LIBS grounded_engine grounded_nodes LABELS graph)
+# Chapter 5's visual model taught the true classes: the depth crops tell the novel objects apart.
+grounded_add_test(test_visual_model SOURCES visual_model_test.cc LIBS grounded_engine grounded_nodes LABELS graph)

@@ -91,6 +91,25 @@ TEST(Knn, TieBreaksAreDeterministic) {
   EXPECT_EQ(knn_predict(train, labels, q, 1), (std::vector<int>{5, 1}));  // tie 0 vs 1 at q=1 -> row 0
 }
 
+TEST(Knn, TiedVotesCanGoToTheNearestNeighboursLabel) {
+  Eigen::MatrixXd train(4, 1);
+  train << 0, 2, -2, 4;
+  const std::vector<int> labels = {5, 1, 3, 1};
+  Eigen::MatrixXd q(3, 1);
+  q << 1.0, 3.0, -1.5;
+  // q=1: one vote each for 5 (row 0, nearest), 1 (row 1), 3 (row 2) -> 5, where smallest_label gives 1.
+  // q=3: rows 1 and 3 (label 1) and row 0 (label 5): two votes for 1, no tie.
+  // q=-1.5: rows 2 (label 3, 0.5 away), 0 (label 5, 1.5), 1 (label 1, 3.5) -> 3; smallest_label gives 1.
+  EXPECT_EQ(knn_predict(train, labels, q, 3, KnnTies::nearest), (std::vector<int>{5, 1, 3}));
+  EXPECT_EQ(knn_predict(train, labels, q, 3, KnnTies::smallest_label), (std::vector<int>{1, 1, 1}));
+  // a two-two tie at k = 4 goes to the label of the nearest neighbour
+  const std::vector<int> pairs = {7, 2, 7, 2};
+  Eigen::MatrixXd near_zero(1, 1);
+  near_zero << 0.1;  // nearest is row 0 (label 7)
+  EXPECT_EQ(knn_predict(train, pairs, near_zero, 4, KnnTies::nearest), (std::vector<int>{7}));
+  EXPECT_EQ(knn_predict(train, pairs, near_zero, 4, KnnTies::smallest_label), (std::vector<int>{2}));
+}
+
 TEST(Knn, MatchesScikitLearn) {
   if (!sklearn_available()) GTEST_SKIP() << "python3-sklearn is not installed";
   std::mt19937_64 rng(11);
