@@ -50,8 +50,13 @@ Blob largest_blob(const cv::Mat& mask, int min_area) {
   if (mask.type() != CV_8UC1) throw std::invalid_argument("mask: expected CV_8UC1");
   Blob best;
   if (mask.empty()) return best;
+  // Label only the box around the mask's set pixels: a tracked block covers a few hundred of a
+  // frame's 307 200 pixels, and labelling the whole frame was most of a tracker's time. The
+  // components inside the box are the image's components, so the result is the same.
+  const cv::Rect roi = cv::boundingRect(mask);
+  if (roi.empty()) return best;
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  const int n = cv::connectedComponentsWithStats(mask(roi), labels, stats, centroids, 8, CV_32S);
   int best_label = -1;
   for (int l = 1; l < n; ++l) {
     const int area = stats.at<int>(l, cv::CC_STAT_AREA);
@@ -68,15 +73,16 @@ Blob largest_blob(const cv::Mat& mask, int min_area) {
   if (best_label < 0) return best;
   best.found = true;
   best.area = stats.at<int>(best_label, cv::CC_STAT_AREA);
-  best.box = cv::Rect(stats.at<int>(best_label, cv::CC_STAT_LEFT), stats.at<int>(best_label, cv::CC_STAT_TOP),
-                      stats.at<int>(best_label, cv::CC_STAT_WIDTH), stats.at<int>(best_label, cv::CC_STAT_HEIGHT));
+  const cv::Rect local(stats.at<int>(best_label, cv::CC_STAT_LEFT), stats.at<int>(best_label, cv::CC_STAT_TOP),
+                       stats.at<int>(best_label, cv::CC_STAT_WIDTH), stats.at<int>(best_label, cv::CC_STAT_HEIGHT));
+  best.box = local + roi.tl();
   // Exact integer sums (not OpenCV's centroids, whose summation order may vary), over the
   // blob's own pixels inside its box.
   int64_t sx = 0, sy = 0;
-  for (int y = best.box.y; y < best.box.y + best.box.height; ++y) {
+  for (int y = local.y; y < local.y + local.height; ++y) {
     const int* row = labels.ptr<int>(y);
-    for (int x = best.box.x; x < best.box.x + best.box.width; ++x)
-      if (row[x] == best_label) sx += x, sy += y;
+    for (int x = local.x; x < local.x + local.width; ++x)
+      if (row[x] == best_label) sx += x + roi.x, sy += y + roi.y;
   }
   best.x = double(sx) / best.area;
   best.y = double(sy) / best.area;
