@@ -141,6 +141,12 @@ const char* sensor_kind_name(SensorKind kind) {
 
 bool ProtocolStep::records(SensorKind k) const { return std::find(record.begin(), record.end(), k) != record.end(); }
 
+bool protocol_records(const Protocol& p, SensorKind kind) {
+  if (kind == SensorKind::Rgbd && p.look_first) return true;
+  if (std::find(p.record_trial.begin(), p.record_trial.end(), kind) != p.record_trial.end()) return true;
+  return std::any_of(p.sequence.begin(), p.sequence.end(), [&](const ProtocolStep& s) { return s.records(kind); });
+}
+
 Protocol load_protocol(const std::string& path) {
   YAML::Node root;
   try {

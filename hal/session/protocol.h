@@ -82,6 +82,9 @@ struct Protocol {
 // without the line where it is 0), the prefix of the errors found after loading.
 std::string protocol_where(const Protocol& protocol, int line, const std::string& field);
 
+// Whether any step, the whole-trial recording or (Rgbd) look_first's still frame records `kind`.
+bool protocol_records(const Protocol& protocol, SensorKind kind);
+
 // Whether a protocol or object-set reference names a file (a path or a .yaml name) rather than
 // a shipped one ("ch5").
 bool names_a_file(const std::string& reference);

@@ -85,6 +85,8 @@ void Session::start(std::unique_ptr<SessionBinding> binding) {
         throw std::invalid_argument(protocol_where(protocol_, protocol_.zcam_line, "zcam") + e.what());
       }
     }
+    s.zcam = protocol_records(protocol_, SensorKind::Rgbd);
+    s.head_cameras = protocol_records(protocol_, SensorKind::Camera);
     s.operator_prompt = options_.operator_prompt;
     s.wam_bus_monitor = options_.wam_bus_monitor;
     binding = make_session_binding(options_.binding, s);

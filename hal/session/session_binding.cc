@@ -18,6 +18,8 @@ sim::SensorRigConfig rig_config(const SessionBindingSettings& s) {
   c.add_noise = s.sensor_noise;
   c.seed = sim::mix64(s.seed + 0x9E3779B97F4A7C15ull * 0xC0FFEE);
   c.zcam_pose = s.zcam_pose;
+  c.zcam = s.zcam;
+  c.head_cameras = s.head_cameras;
   return c;
 }
 constexpr std::size_t kImageBufferCapacity = 100000;     // the session drains after every behaviour

@@ -53,6 +53,10 @@ struct SessionBindingSettings {
   sim::WorldConfig world;                  // base physics settings; seed and grasp_assist set from above
   sim::ExperimenterConfig experimenter;    // the marks (known on every binding) and randomisation
   std::optional<Eigen::Isometry3d> zcam_pose;  // simulated rigs: the ZCam's mount (Protocol::zcam); unset: the head
+  // Simulated rigs: which cameras exist. A session builds only those its protocol records (a
+  // chapter-5 trial rendered the unrecorded head cameras beside the ZCam, ~half the rendering);
+  // each camera's frames depend only on its own seed and index, so the others' are unchanged.
+  bool zcam = true, head_cameras = true;
   OperatorPrompt operator_prompt;          // wam:IF only; empty: trial set-up is not supported
   wam::VirtualCanBus::Monitor wam_bus_monitor;  // wam:emulated only: every frame on its bus (tests)
 };

@@ -181,8 +181,8 @@ TEST(Session, RecordsTheNamedBehavioursAndSensorsInOrder) {
   EXPECT_TRUE(drop.colours.count("block") && drop.colours.count("object"));
 }
 
-std::uint64_t hash_interactions(std::uint64_t seed) {
-  Session session(small_protocol(), SessionOptions{.seed = seed});
+std::uint64_t hash_interactions(std::uint64_t seed, const Protocol& protocol = small_protocol()) {
+  Session session(protocol, SessionOptions{.seed = seed});
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&](const void* p, size_t n) {
     const auto* b = static_cast<const unsigned char*>(p);
@@ -204,6 +204,26 @@ TEST(Session, SameSeedSameSensorBytes) {
   const std::uint64_t a = hash_interactions(5);
   EXPECT_EQ(a, hash_interactions(5));
   EXPECT_NE(a, hash_interactions(6));
+}
+
+TEST(Session, BuildsOnlyTheCamerasItsProtocolRecords) {
+  const Protocol zcam_only = small_protocol();
+  Protocol both = small_protocol();
+  ASSERT_EQ(both.sequence[4].behaviour, "grasp_object");
+  both.sequence[4].record.push_back(SensorKind::Camera);  // the head cameras too, while the hand closes
+  {
+    Session s(zcam_only, SessionOptions{.seed = 5});
+    EXPECT_NE(s.binding().robot().rgbd(), nullptr);
+    EXPECT_EQ(s.binding().robot().camera(0), nullptr) << "nothing records the head cameras: none rendered";
+  }
+  {
+    Session s(both, SessionOptions{.seed = 5});
+    EXPECT_NE(s.binding().robot().camera(0), nullptr);
+    EXPECT_NE(s.binding().robot().camera(1), nullptr);
+  }
+  // Each camera's frames depend on its own seed and index: the ZCam's, the audio and the joints
+  // are the same bytes whether the head cameras exist or not.
+  EXPECT_EQ(hash_interactions(5, zcam_only), hash_interactions(5, both));
 }
 
 std::string session_error(const Protocol& p) {
