@@ -26,7 +26,8 @@
 //
 // Determinism: the trial seed is SplitMix64 of (session seed, object, block, trial, attempt);
 // everything is simulated time; same protocol and seed give the same interactions, bit for bit,
-// for any number of workers. Cameras render only while a behaviour records rgbd or camera. Not
+// for any number of workers. Cameras render only while a behaviour records rgbd or camera, and
+// the session's own rigs have only the cameras the protocol records (protocol_records). Not
 // thread-safe.
 //
 // Bindings (SessionOptions::binding, hal/session/session_binding.h): "sim" (default),
