@@ -37,7 +37,7 @@ class ObjectCropNode : public Node {
         .param_int("size", 30, "output side in pixels", 1, 1024)
         .param_bool("fill_missing", true,
                     "fill missing depth readings (0) from the neighbouring readings before scaling "
-                    "(nodes/vision/object_crop.h); false: a missing reading counts as 0 m")
+                    "(nodes/vision/object_crop.h); false: a missing reading stays 0 (0 m, or black in grey units)")
         .param_enum("emit", {"every", "first"}, "every",
                     "every: a crop for every frame with a foreground; first: only the first per interaction")
         .param_int("margin", 8, "colour_crop only: pixels added around the box on each side", 0, 10000)
