@@ -61,10 +61,8 @@ std::vector<int> knn_predict(const Eigen::MatrixXd& train, std::span<const int> 
     // label -> (votes, rank of its nearest neighbour); ordered: the first maximum is the smallest label
     std::map<int, std::pair<int, int>> votes;
     const std::vector<int> nearest = nearest_neighbors(train, queries.row(q), k);
-    for (int rank = 0; rank < int(nearest.size()); ++rank) {
-      auto [it, added] = votes.try_emplace(labels[std::size_t(nearest[std::size_t(rank)])], 0, rank);
-      ++it->second.first;
-    }
+    for (int rank = 0; rank < int(nearest.size()); ++rank)  // a label keeps the rank it first appears at
+      ++votes.try_emplace(labels[std::size_t(nearest[std::size_t(rank)])], 0, rank).first->second.first;
     int best = 0, best_votes = -1, best_rank = 0;
     for (const auto& [label, tally] : votes) {
       const auto [n, rank] = tally;

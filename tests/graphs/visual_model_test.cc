@@ -12,17 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/objects/object_spec.h"
 #include "tests/nodes/signals_graph_util.h"
 
 namespace grounded {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::vector<std::string> kTrainingObjects = {"wicker_basket",    "metal_trash_can", "potpourri_basket",
-                                                   "flower_pot",       "bed_riser",       "purple_bucket",
-                                                   "styrofoam_bucket", "car_trash_can",   "green_bucket",
-                                                   "red_bucket"};
 
 // A look at each chapter-5 object, upright and flipped, as ch5_multimodal's look_first takes it.
 constexpr const char* kLookProtocol = R"(protocol: look_ch5
@@ -35,14 +31,16 @@ sequence:
   - {behaviour: look, record: [rgbd]}
 )";
 
-// Training labels: 1 for a container, 0 for a flipped object; items as the crops name their rows.
+int class_of(const sim::LabelledObject& o) { return o.label == sim::Label::Container ? 1 : 0; }
+
+// The training objects' classes from the object-set file, items named as the crops name their
+// rows (<object>/<trial>).
 std::string true_labels() {
   std::string items, labels;
-  for (const auto& name : kTrainingObjects)
-    for (const bool flipped : {false, true}) {
-      items += (items.empty() ? "" : ", ") + name + (flipped ? "/flipped" : "") + "/0";
-      labels += std::string(labels.empty() ? "" : ", ") + (flipped ? "0" : "1");
-    }
+  for (const auto& o : sim::load_shipped_object_set("ch5")) {
+    items += (items.empty() ? "" : ", ") + o.spec.name + "/0";
+    labels += (labels.empty() ? "" : ", ") + std::to_string(class_of(o));
+  }
   return "{labels: [" + labels + "], items: [" + items + "]}";
 }
 
@@ -65,12 +63,13 @@ nodes:
   ASSERT_TRUE(out.ok()) << sigtest::describe(out);
   const auto& predicted = out.results_json["results"]["predicted_json"];
   ASSERT_EQ(predicted["items"].size(), 30u) << predicted.dump();
+  const auto novel = sim::load_shipped_object_set("ch5_novel");
   int correct = 0;
   std::string wrong;
   for (std::size_t i = 0; i < 30; ++i) {
     const std::string item = predicted["items"][i];
-    const bool flipped = item.find("/flipped/") != std::string::npos;
-    if (predicted["labels"][i].get<int>() == (flipped ? 0 : 1)) ++correct;
+    const std::string object = item.substr(0, item.rfind('/'));  // "<object>/<trial>"
+    if (predicted["labels"][i].get<int>() == class_of(sim::find_object(novel, object))) ++correct;
     else wrong += " " + item;
   }
   // 28 of 30 at this commit (the tall narrow coffee tin and the waste basket taken for flipped)
