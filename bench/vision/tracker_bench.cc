@@ -1,16 +1,16 @@
 // Speed of the colour tracker (vision.ColorBlobTracker, the most time-consuming node of a
 // chapter-5 run after the session): one 640x480 ZCam frame with three features (hand, block,
 // object), and its parts — the BGR -> HSV conversion, one range mask, the largest blob of a mask.
-// The frame is drawn from fixed shapes, so runs are comparable.
+// The frame is drawn from fixed shapes (bench_frame.h), so runs are comparable.
 //   bench_vision --benchmark_filter=Tracker   a whole update (three features)
+//   bench_vision --benchmark_filter=FlowCap   vision.FlowCap's update (flow_cap_bench.cc)
 // Memory: a loop of nothing but updates frees each frame's ~6 MB of images at the top of the heap,
 // which glibc then hands back to the kernel and faults in again next time (on the development VM
 // that tripled the time); in a run the engine's other allocations keep that memory in the heap.
 // main() keeps freed memory in the heap (sim::keep_freed_memory_in_heap) as grounded run does.
 #include <benchmark/benchmark.h>
 
-#include <opencv2/imgproc.hpp>
-
+#include "bench/vision/bench_frame.h"
 #include "nodes/vision/blob.h"
 #include "nodes/vision/color_blob_tracker.h"
 #include "sim/render/frame_pool.h"
@@ -19,16 +19,7 @@ namespace {
 
 using namespace grounded::vision;
 
-// A table-coloured frame with a red block, a blue bucket and a grey hand, and some texture so
-// that the masks are not trivially empty rows.
-cv::Mat frame() {
-  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(90, 120, 150));
-  for (int y = 0; y < img.rows; y += 8) cv::line(img, {0, y}, {img.cols - 1, y}, cv::Scalar(80, 110, 140));
-  cv::rectangle(img, cv::Rect(260, 200, 140, 120), cv::Scalar(200, 60, 20), cv::FILLED);  // object (blue)
-  cv::circle(img, {330, 230}, 14, cv::Scalar(20, 20, 210), cv::FILLED);                   // block (red)
-  cv::rectangle(img, cv::Rect(300, 60, 70, 90), cv::Scalar(40, 200, 230), cv::FILLED);    // hand (yellow)
-  return img;
-}
+using bench::frame;
 
 BlobTrackerOptions three_features() {
   BlobTrackerOptions o;

@@ -1,5 +1,6 @@
 #include "nodes/vision/flow_cap.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,36 @@ cv::Mat farneback_flow(const cv::Mat& prev, const cv::Mat& next, const FlowCapOp
                                o.poly_sigma, 0);
   return flow;
 }
+
+cv::Mat dis_flow(const cv::Mat& prev, const cv::Mat& next, DisPreset preset) {
+  const int p = preset == DisPreset::ultrafast ? cv::DISOpticalFlow::PRESET_ULTRAFAST
+                : preset == DisPreset::fast    ? cv::DISOpticalFlow::PRESET_FAST
+                                               : cv::DISOpticalFlow::PRESET_MEDIUM;
+  // One instance per call: regions run on several threads, and an instance's buffers are its own.
+  // The output starts empty: DIS misreads a flow matrix left over from another size. DIS wants
+  // continuous images, and a region of a frame is not.
+  auto continuous = [](const cv::Mat& m) { return m.isContinuous() ? m : m.clone(); };
+  cv::Mat flow;
+  cv::DISOpticalFlow::create(p)->calc(continuous(prev), continuous(next), flow);
+  return flow;
+}
+
+cv::Mat dense_flow(const cv::Mat& prev, const cv::Mat& next, const FlowCapOptions& o) {
+  return o.method == FlowMethod::dis ? dis_flow(prev, next, o.dis_preset) : farneback_flow(prev, next, o);
+}
+
+namespace {
+
+// Grows r about its centre to at least `side` px each way, inside `frame` (which is at least that large).
+cv::Rect at_least(cv::Rect r, int side, const cv::Rect& frame) {
+  if (r.width < side) r.x -= (side - r.width) / 2, r.width = side;
+  if (r.height < side) r.y -= (side - r.height) / 2, r.height = side;
+  r.x = std::clamp(r.x, frame.x, frame.x + frame.width - r.width);
+  r.y = std::clamp(r.y, frame.y, frame.y + frame.height - r.height);
+  return r;
+}
+
+}  // namespace
 
 double FlowCap::max_flow_in(const cv::Rect& box) const {
   // The field that covers most of the box (a feature's own region, or the whole frame).
@@ -58,10 +89,13 @@ void FlowCap::compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& 
       regions.push_back(cv::Rect(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m) & frame);
     }
   }
+  if (options_.method == FlowMethod::dis)
+    for (cv::Rect& r : regions)
+      if (!r.empty()) r = at_least(r, kMinDisSide, frame);
   std::erase_if(regions, [](const cv::Rect& r) { return r.width < 2 || r.height < 2; });
   flow_.assign(regions.size(), {});
   const auto one = [&](std::size_t i) {
-    const cv::Mat flow = farneback_flow(prev_gray_(regions[i]), gray(regions[i]), options_);
+    const cv::Mat flow = dense_flow(prev_gray_(regions[i]), gray(regions[i]), options_);
     std::vector<cv::Mat> xy;
     cv::split(flow, xy);
     flow_[i].where = regions[i];
@@ -85,6 +119,10 @@ std::vector<Eigen::VectorXd> FlowCap::update(const cv::Mat& bgr, const std::vect
       if (!std::isfinite(raw[f].position(c)))
         throw std::invalid_argument("positions: non-finite value for feature " + std::to_string(f) + ", column " +
                                     std::to_string(c));
+  if (options_.method == FlowMethod::dis && (bgr.cols < kMinDisSide || bgr.rows < kMinDisSide))
+    throw std::invalid_argument("image: DIS flow needs frames of at least " + std::to_string(kMinDisSide) + " x " +
+                                std::to_string(kMinDisSide) + " px, got " + std::to_string(bgr.cols) + " x " +
+                                std::to_string(bgr.rows));
   cv::Mat gray;
   cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
   if (prev_gray_.empty()) {

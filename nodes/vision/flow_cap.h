@@ -15,16 +15,20 @@
 // the first frame after reset() pass the raw position through. z (a third
 // column, when present) passes through uncorrected: the flow is 2-D.
 //
-// Departures: Farneback's dense flow (OpenCV video module) instead of Sun et
-// al. (2010), which the thesis ran offline in Matlab; "segment of the flow
-// field corresponding to the blob" is read as the blob's bounding box in the
-// earlier frame, where the flow vectors start.
+// Departures: OpenCV's dense flow (video module) instead of Sun et al.
+// (2010), which the thesis ran offline in Matlab: Farneback's polynomial
+// expansion (the default) or DIS (Kroeger et al. 2016: coarse-to-fine patch
+// search, then a variational refinement, as Sun et al.'s is variational),
+// which on a 190 x 190 region costs ~0.7 ms against Farneback's ~10 ms
+// (bench/vision: BM_FlowCap). "Segment of the flow field corresponding to
+// the blob" is read as the blob's bounding box in the earlier frame, where
+// the flow vectors start.
 //
 // Determinism: OpenCV's Farneback splits its smoothing passes into row
-// stripes by thread count, which changes the last bits of the flow. The
-// constructor therefore calls cv::setNumThreads(0) (OpenCV sequential, for
-// the whole process), so results are bit-identical on any machine thread
-// count. Not thread-safe: one FlowCap per stream.
+// stripes by thread count, which changes the last bits of the flow, and DIS
+// its patch search. The constructor therefore calls cv::setNumThreads(0)
+// (OpenCV sequential, for the whole process), so results are bit-identical
+// on any machine thread count. Not thread-safe: one FlowCap per stream.
 #pragma once
 
 #include <vector>
@@ -36,10 +40,16 @@
 
 namespace grounded::vision {
 
+enum class FlowMethod { farneback, dis };
+// cv::DISOpticalFlow's presets: patch search and refinement effort, cheapest first.
+enum class DisPreset { ultrafast, fast, medium };
+
 struct FlowCapOptions {
   double cap_factor = 1.5;       // the thesis's 1.5 x the largest flow vector
   double still_threshold = 0.5;  // px/frame; largest flow in the blob below this = still
-  // cv::calcOpticalFlowFarneback parameters (OpenCV's documented example values).
+  FlowMethod method = FlowMethod::farneback;
+  DisPreset dis_preset = DisPreset::fast;  // method dis only
+  // cv::calcOpticalFlowFarneback parameters (OpenCV's documented example values); method farneback only.
   double pyr_scale = 0.5;
   int levels = 3;
   int winsize = 15;
@@ -103,5 +113,13 @@ class FlowCap {
 
 // Dense Farneback flow (CV_32FC2) from prev to next (CV_8UC1 grey images).
 cv::Mat farneback_flow(const cv::Mat& prev_gray, const cv::Mat& next_gray, const FlowCapOptions& options);
+
+// DIS needs images this long on one side at least; FlowCap grows smaller regions to it.
+inline constexpr int kMinDisSide = 16;
+// Dense DIS flow (CV_32FC2) from prev to next (CV_8UC1 grey images, one side >= kMinDisSide).
+cv::Mat dis_flow(const cv::Mat& prev_gray, const cv::Mat& next_gray, DisPreset preset);
+
+// The options' method.
+cv::Mat dense_flow(const cv::Mat& prev_gray, const cv::Mat& next_gray, const FlowCapOptions& options);
 
 }  // namespace grounded::vision

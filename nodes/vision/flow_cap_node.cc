@@ -51,13 +51,17 @@ class FlowCapNode : public Node {
  public:
   static Contract contract() {
     return Contract("vision.FlowCap",
-                    "Dense optical flow (Farneback) suppresses tracker vacillations while a blob is still and caps "
+                    "Dense optical flow (Farneback or DIS) suppresses tracker vacillations while a blob is still and caps "
                     "its per-frame displacement at cap_factor x the largest flow vector in the blob (chapter 6)")
         .input("image", "Image", "colour frames, the ones the tracker saw")
         .input("frames", "Matrix", "vision.ColorBlobTracker's per-frame rows at the same timestamps")
         .output("track", "Track", "per interaction: corrected frames x [x, y(, z)] per feature")
         .param_float("cap_factor", 1.5, "cap = cap_factor x the largest flow magnitude in the blob (thesis: 1.5)", 0.0)
         .param_float("still_threshold", 0.5, "largest flow in the blob below this (px/frame) = still", 0.0)
+        .param_enum("method", {"farneback", "dis"}, "farneback",
+                    "dense flow: Farneback's polynomial expansion, or DIS (patch search + variational refinement, "
+                    "~15x cheaper)")
+        .param_enum("dis_preset", {"ultrafast", "fast", "medium"}, "fast", "DIS effort (method dis)")
         .param_int("winsize", 15, "Farneback averaging window (px)", 1)
         .param_int("levels", 3, "Farneback pyramid levels beyond the first", 0, 10)
         .param_int("iterations", 3, "Farneback iterations per level", 1, 100)
@@ -74,6 +78,9 @@ class FlowCapNode : public Node {
       o.levels = ctx.param<int>("levels");
       o.iterations = ctx.param<int>("iterations");
       o.roi_margin = ctx.param<int>("roi_margin");
+      o.method = ctx.param<std::string>("method") == "dis" ? FlowMethod::dis : FlowMethod::farneback;
+      const auto preset = ctx.param<std::string>("dis_preset");
+      o.dis_preset = preset == "ultrafast" ? DisPreset::ultrafast : preset == "medium" ? DisPreset::medium : DisPreset::fast;
       cap_ = std::make_unique<FlowCap>(o);
       return {};
     });

@@ -1,5 +1,7 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <thread>
 
@@ -31,11 +33,12 @@ struct FlowRun {
   std::vector<double> raw_x, out_x, max_flow;
 };
 
-FlowRun track(const std::vector<cv::Point>& path, int flicker_frame, int roi_margin = -1) {
+FlowRun track(const std::vector<cv::Point>& path, int flicker_frame, FlowMethod method, int roi_margin = -1) {
   BlobTrackerOptions o;
   o.features = {{"block", green_range(), 0.0}};
   ColorBlobTracker tracker(o);
   FlowCapOptions fo;
+  fo.method = method;
   fo.roi_margin = roi_margin;
   FlowCap cap(fo);
   FlowRun run;
@@ -51,23 +54,38 @@ FlowRun track(const std::vector<cv::Point>& path, int flicker_frame, int roi_mar
   return run;
 }
 
-TEST(FlowCap, StillBlobIgnoresAColourFlicker) {
+// The cap's behaviour does not depend on which dense flow feeds it.
+class FlowCapWith : public ::testing::TestWithParam<FlowMethod> {
+ protected:
+  FlowCapOptions options(int roi_margin = -1) const {
+    FlowCapOptions o;
+    o.method = GetParam();
+    o.roi_margin = roi_margin;
+    return o;
+  }
+};
+INSTANTIATE_TEST_SUITE_P(Methods, FlowCapWith, ::testing::Values(FlowMethod::farneback, FlowMethod::dis),
+                         [](const ::testing::TestParamInfo<FlowMethod>& i) {
+                           return std::string(i.param == FlowMethod::dis ? "dis" : "farneback");
+                         });
+
+TEST_P(FlowCapWith, StillBlobIgnoresAColourFlicker) {
   std::vector<cv::Point> path(8, cv::Point(100, 100));
-  const FlowRun r = track(path, 4);
+  const FlowRun r = track(path, 4, GetParam());
   EXPECT_NEAR(r.raw_x[4], 260, 1.0);  // the tracker jumps to the flicker
   EXPECT_NEAR(r.raw_x[0], 100, 1.0);
   for (size_t t = 0; t < path.size(); ++t) EXPECT_EQ(r.out_x[t], r.raw_x[0]) << "frame " << t;
 }
 
-TEST(FlowCap, MovingBlobPassesThroughAndAFlickerJumpIsCapped) {
+TEST_P(FlowCapWith, MovingBlobPassesThroughAndAFlickerJumpIsCapped) {
   std::vector<cv::Point> path;
   for (int t = 0; t < 10; ++t) path.emplace_back(60 + 4 * t, 100);
-  const FlowRun clean = track(path, -1);
+  const FlowRun clean = track(path, -1, GetParam());
   for (size_t t = 1; t < path.size(); ++t) {
-    EXPECT_GT(clean.max_flow[t], 2.0) << "Farneback sees the motion, frame " << t;
+    EXPECT_GT(clean.max_flow[t], 2.0) << "the flow sees the motion, frame " << t;
     EXPECT_NEAR(clean.out_x[t], path[t].x, 1.0) << "frame " << t;
   }
-  const FlowRun flick = track(path, 6);
+  const FlowRun flick = track(path, 6, GetParam());
   EXPECT_NEAR(flick.raw_x[6], 260, 1.0);
   const double step = flick.out_x[6] - flick.out_x[5];
   EXPECT_GT(step, 0.0);
@@ -77,19 +95,28 @@ TEST(FlowCap, MovingBlobPassesThroughAndAFlickerJumpIsCapped) {
 
 // Flow computed only around the blobs (roi_margin) gives the same capped track as over the whole
 // frame: a moving blob passes, a flicker far away is still capped (its box joins the region).
-TEST(FlowCap, FlowAroundTheBlobsOnlyGivesTheSameTrack) {
+// Farneback's fields agree within 0.5 px in the blob; DIS's within 2 px: its largest vector in a
+// box is a noisier statistic (3.1-5.9 px for this 4 px/frame motion), and the number of its
+// coarse-to-fine scales follows the image's size, so a region is not solved as the frame is. Where
+// a patch of colour appears from nothing (the flicker frame) DIS's largest vector there is
+// anything (1.4 px over the frame, 9.3 px in the region); the capped position still agrees.
+TEST_P(FlowCapWith, FlowAroundTheBlobsOnlyGivesTheSameTrack) {
   std::vector<cv::Point> path;
   for (int t = 0; t < 10; ++t) path.emplace_back(60 + 4 * t, 100);
   for (int flicker : {-1, 6}) {
-    const FlowRun whole = track(path, flicker), roi = track(path, flicker, 64);
+    const FlowRun whole = track(path, flicker, GetParam()), roi = track(path, flicker, GetParam(), 64);
+    const double tolerance = GetParam() == FlowMethod::dis ? 2.0 : 0.5;
     for (size_t t = 0; t < path.size(); ++t) {
-      EXPECT_NEAR(roi.out_x[t], whole.out_x[t], 0.5) << "frame " << t << " flicker " << flicker;
-      if (t > 0) EXPECT_NEAR(roi.max_flow[t], whole.max_flow[t], 0.5) << "frame " << t;
+      EXPECT_NEAR(roi.out_x[t], whole.out_x[t], tolerance) << "frame " << t << " flicker " << flicker;
+      const bool appears = int(t) == flicker && GetParam() == FlowMethod::dis;
+      if (t > 0 && !appears) {
+        EXPECT_NEAR(roi.max_flow[t], whole.max_flow[t], tolerance) << "frame " << t;
+      }
     }
   }
 }
 
-TEST(FlowCap, RegionsOnOtherThreadsGiveTheSameBytes) {
+TEST_P(FlowCapWith, RegionsOnOtherThreadsGiveTheSameBytes) {
   // Two features (the moving block and a still patch of the grid): with roi_margin the regions
   // are separate flow problems; run on two threads, last first, the output is bit for bit the
   // serial one.
@@ -99,9 +126,7 @@ TEST(FlowCap, RegionsOnOtherThreadsGiveTheSameBytes) {
     for (auto& t : threads) t.join();
   };
   auto run = [&](bool parallel) {
-    FlowCapOptions fo;
-    fo.roi_margin = 64;
-    FlowCap cap(fo);
+    FlowCap cap(options(64));
     std::vector<double> out;
     int calls = 0;
     const ParallelFor counted = [&](std::size_t n, const std::function<void(std::size_t)>& body) {
@@ -113,11 +138,16 @@ TEST(FlowCap, RegionsOnOtherThreadsGiveTheSameBytes) {
       const cv::Mat img = frame(at, false);
       const std::vector<RawPosition> raw{{Eigen::Vector2d(at.x, at.y), cv::Rect(at.x - 25, at.y - 25, 51, 51)},
                                          {Eigen::Vector2d(250, 180), cv::Rect(230, 160, 40, 40)}};
-      for (const auto& p : cap.update(img, raw, parallel ? counted : ParallelFor(serial_for))) out.push_back(p(0)), out.push_back(p(1));
+      for (const auto& p : cap.update(img, raw, parallel ? counted : ParallelFor(serial_for))) {
+        out.push_back(p(0));
+        out.push_back(p(1));
+      }
       out.push_back(cap.max_flow_in(raw[0].box));
       out.push_back(cap.max_flow_in(raw[1].box));
     }
-    if (parallel) EXPECT_EQ(calls, 7) << "every frame after the first has two regions";
+    if (parallel) {
+      EXPECT_EQ(calls, 7) << "every frame after the first has two regions";
+    }
     return out;
   };
   const std::vector<double> serial = run(false), parallel = run(true);
@@ -126,9 +156,9 @@ TEST(FlowCap, RegionsOnOtherThreadsGiveTheSameBytes) {
   EXPECT_GT(serial[serial.size() - 2], 1.0) << "the block moved: its region has flow";
 }
 
-TEST(FlowCap, CapIsOneAndAHalfTimesTheLargestFlow) {
+TEST_P(FlowCapWith, CapIsOneAndAHalfTimesTheLargestFlow) {
   // A position 100 px off is pulled back to exactly prev + 1.5 m along the jump.
-  FlowCap cap;
+  FlowCap cap(options());
   const cv::Mat a = frame({100, 100}, false), b = frame({104, 100}, false);
   const cv::Rect box(75, 75, 51, 51);
   cap.update(a, {{Eigen::Vector2d(100, 100), box}});
@@ -146,6 +176,28 @@ TEST(FlowCap, ZPassesThroughAndOcclusionHolds) {
   const auto out = cap.update(a, {{Eigen::Vector3d(230, 200, 1.25), cv::Rect()}});
   EXPECT_EQ(out[0](0), 200.0);
   EXPECT_EQ(out[0](2), 1.25);
+}
+
+// DIS needs 16 px at least: a blob box of a few px at the frame's corner is grown to that inside
+// the frame (and its flow read, DIS refusing nothing); a frame smaller than that is refused by name.
+TEST(FlowCap, DisGrowsASmallRegionAtTheCornerAndRefusesATinyFrame) {
+  FlowCapOptions o;
+  o.method = FlowMethod::dis;
+  o.roi_margin = 0;
+  FlowCap cap(o);
+  const cv::Mat a = frame({100, 100}, false), b = frame({104, 100}, false);
+  const cv::Rect corner(0, 0, 3, 2);
+  cap.update(a, {{Eigen::Vector2d(1, 1), corner}});
+  const auto out = cap.update(b, {{Eigen::Vector2d(1, 1), corner}});
+  EXPECT_EQ(out[0](0), 1.0);
+  EXPECT_TRUE(std::isfinite(cap.max_flow_in(corner)));
+  FlowCap small(o);
+  try {
+    small.update(cv::Mat(12, 40, CV_8UC3, cv::Scalar::all(90)), {});
+    ADD_FAILURE() << "a 40 x 12 frame was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("at least 16 x 16 px, got 40 x 12"));
+  }
 }
 
 TEST(FlowCap, RejectsBadOptionsAndInputs) {

@@ -129,8 +129,11 @@ nodes:
   EXPECT_EQ(mv["values"][1], nlohmann::json::parse("[0, 0, 0, 0, 0, 0]"));
 }
 
+// Either dense flow, chosen by the graph file (DIS around the blobs, as chapter 6 runs it).
 TEST(VisionGraph, FlowCapHoldsAStillBlobThroughAColourFlicker) {
-  const auto out = run("flowcap", std::string(R"(
+  for (const std::string params : {"{}", "{method: dis, roi_margin: 64}"}) {
+    SCOPED_TRACE(params);
+    const auto out = run("flowcap", std::string(R"(
 graph: flowcap
 nodes:
   - {id: scene, type: vision_test.Scene, params: {scenario: flicker, interactions: 1}, outputs: {image: img}}
@@ -139,16 +142,17 @@ nodes:
     params: {)") + kFeatures + R"(}
     inputs: {image: img}
     outputs: {track: raw, frames: rows}
-  - {id: cap, type: vision.FlowCap, inputs: {image: img, frames: rows}, outputs: {track: capped}}
+  - {id: cap, type: vision.FlowCap, params: )" + params + R"(, inputs: {image: img, frames: rows}, outputs: {track: capped}}
   - {id: raw, type: io.WriteJson, inputs: {in: raw}}
   - {id: capped, type: io.WriteJson, inputs: {in: capped}}
 )");
-  ASSERT_TRUE(out.ok()) << error_text(out);
-  const auto& r = out.results_json["results"];
-  EXPECT_GT(r["raw"]["block"][3][0].get<double>(), 500.0);  // the tracker jumped to the flicker
-  for (int t = 0; t < 6; ++t) {
-    EXPECT_NEAR(r["capped"]["block"][t][0].get<double>(), 100, 1.0) << t;
-    EXPECT_NEAR(r["capped"]["block"][t][1].get<double>(), 200, 1.0) << t;
+    ASSERT_TRUE(out.ok()) << error_text(out);
+    const auto& r = out.results_json["results"];
+    EXPECT_GT(r["raw"]["block"][3][0].get<double>(), 500.0);  // the tracker jumped to the flicker
+    for (int t = 0; t < 6; ++t) {
+      EXPECT_NEAR(r["capped"]["block"][t][0].get<double>(), 100, 1.0) << t;
+      EXPECT_NEAR(r["capped"]["block"][t][1].get<double>(), 200, 1.0) << t;
+    }
   }
 }
 
