@@ -27,7 +27,7 @@ const char* sensor_kind_name(SensorKind kind);  // "rgbd", "camera", "audio", "p
 // of the scene).
 struct ProtocolStep {
   std::string behaviour;
-  std::vector<SensorKind> record;  // empty: run, not recorded
+  std::vector<SensorKind> record{};  // empty: run, not recorded
   int line = 0;                    // where it is in the protocol file (0: not from a file)
   bool records(SensorKind k) const;
 };

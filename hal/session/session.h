@@ -64,11 +64,11 @@ struct SessionOptions {
   std::uint64_t seed = 1;
   int trials = -1;                 // >= 0 overrides Protocol::trials
   bool sensor_noise = true;        // depth/pixel noise and room noise
-  sim::WorldConfig world;          // base physics settings; seed and grasp_assist are the session's
+  sim::WorldConfig world{};        // base physics settings; seed and grasp_assist are the session's
   std::string binding = "sim";     // "sim", "wam:emulated", "wam:IF" (make_session_binding)
-  OperatorPrompt operator_prompt;  // wam:IF: how the operator is asked to set a trial up
-  wam::VirtualCanBus::Monitor wam_bus_monitor;  // wam:emulated: sees every frame on the bus (tests)
-  BehaviourParams behaviours;      // the behaviours' options (defaults: the thesis's values)
+  OperatorPrompt operator_prompt{};  // wam:IF: how the operator is asked to set a trial up
+  wam::VirtualCanBus::Monitor wam_bus_monitor{};  // wam:emulated: sees every frame on the bus (tests)
+  BehaviourParams behaviours{};    // the behaviours' options (defaults: the thesis's values)
   // Set: every command given to the binding and every answer read from it is appended here,
   // tagged with the trial and behaviour (robot_transcript.h); the binding sees the same calls.
   RobotTranscript* transcript = nullptr;

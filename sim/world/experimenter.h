@@ -32,7 +32,7 @@ struct ExperimenterConfig {
   Placement object_mark{0.55, -0.10, 0.0};
   Placement block_mark{0.45, -0.35, 0.0};  // within the right arm's reach, clear of the object
   bool randomise = true;                   // false: exact marks, nominal everything
-  DomainRandomisation randomisation;
+  DomainRandomisation randomisation{};
 };
 
 // What one reset drew (logged with the trial).

@@ -30,13 +30,13 @@ struct SensorRigConfig {
   double zcam_fps = 20;
   double head_fps = 15;
   bool microphone = true;
-  MicrophoneOptions microphone_options;  // position and seed are set by the rig
+  MicrophoneOptions microphone_options{};  // position and seed are set by the rig
   Eigen::Vector3d microphone_position{-0.06, 0.0, 0.72};  // in the head, between the cameras
   bool add_noise = true;
   std::uint64_t seed = 0;
   // Where the ZCam is mounted (world from camera, OpenCV axes); unset: on the robot's head
   // (Robot::zcam_pose). Chapter 4's platform had its own mount (graphs/protocols/ch4.yaml).
-  std::optional<Eigen::Isometry3d> zcam_pose;
+  std::optional<Eigen::Isometry3d> zcam_pose{};
 };
 
 struct TimedRgbd {

@@ -61,8 +61,8 @@ struct WorldConfig {
   double bounce_vel = 0.2;           // no bounce below this approach speed: resting contacts don't chatter
   double linear_damping = 1e-4, angular_damping = 1e-4;  // as Gazebo
   std::uint64_t seed = 1;            // drives dRandSetSeed (and nothing else in World)
-  TableConfig table;
-  std::string materials_path;        // empty: the shipped graphs/materials.yaml
+  TableConfig table{};
+  std::string materials_path{};      // empty: the shipped graphs/materials.yaml
   bool with_robot = true;            // build the upper torso with its arm(s)
   int arms = 1;                      // 1: the right arm only (the thesis's behaviours); 2: both
   bool grasp_assist = false;         // optional fixed joint palm-object once a grasp is stable

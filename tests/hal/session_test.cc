@@ -153,7 +153,9 @@ TEST(Session, RecordsTheNamedBehavioursAndSensorsInOrder) {
     EXPECT_EQ(got[i].object, order[i][0]) << i;
     EXPECT_EQ(got[i].behaviour, order[i][1]) << i;
     EXPECT_EQ(got[i].trial, 0);
-    if (i > 0) EXPECT_GE(got[i].start_ns, got[i - 1].end_ns) << "interactions overlap";
+    if (i > 0) {
+      EXPECT_GE(got[i].start_ns, got[i - 1].end_ns) << "interactions overlap";
+    }
   }
   const RecordedInteraction& drop = got[1];
   const double span_s = double(drop.end_ns - drop.start_ns) * 1e-9;

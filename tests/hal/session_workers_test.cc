@@ -99,7 +99,9 @@ TEST(SessionWorkers, TheStreamsAndTheTranscriptAreTheSameBytesForAnyNumberOfWork
     EXPECT_EQ(a.object + "/" + a.behaviour, b.object + "/" + b.behaviour) << i;
     EXPECT_EQ(a.start_ns, b.start_ns) << i;
     EXPECT_EQ(content_hash(a), content_hash(b)) << i << ": " << a.object << " " << a.behaviour;
-    if (i > 0) EXPECT_GE(a.start_ns, one.interactions[i - 1].end_ns) << "the session clock runs on across trials";
+    if (i > 0) {
+      EXPECT_GE(a.start_ns, one.interactions[i - 1].end_ns) << "the session clock runs on across trials";
+    }
   }
   EXPECT_TRUE(one.transcript.events == three.transcript.events) << "the robot transcript differs";
   EXPECT_GT(one.transcript.events.size(), 100u);
