@@ -11,6 +11,7 @@ params:
   behaviour_params: []  # behaviour options other than the defaults, e.g. [shake.duration_s=3] (docs/hal.md)
   blocks: []        # a subset of the five blocks; [] = all of them
   trials: 1          # trials per object and block (thesis: 1, i.e. 5 per object)
+  flow: farneback    # the flow cap's dense flow; dis: the run in a third of the time, a little worse (docs/reproducing.md)
   window: 45
   alpha: 0.05
 hal: {binding: sim}
@@ -26,7 +27,7 @@ nodes:
     outputs: {frames: tracked_frames}
   - id: flow_cap
     type: vision.FlowCap
-    params: {roi_margin: 64}   # flow only around the hand, block and object: the same cap, far cheaper
+    params: {method: "${flow}", roi_margin: 64}   # flow only around the hand, block and object: the same cap, far cheaper
     inputs: {image: camera, frames: tracked_frames}
     outputs: {track: track}
   - id: movement

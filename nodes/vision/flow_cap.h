@@ -19,8 +19,8 @@
 // (2010), which the thesis ran offline in Matlab: Farneback's polynomial
 // expansion (the default) or DIS (Kroeger et al. 2016: coarse-to-fine patch
 // search, then a variational refinement, as Sun et al.'s is variational),
-// which on a 190 x 190 region costs ~0.7 ms against Farneback's ~10 ms
-// (bench/vision: BM_FlowCap). "Segment of the flow field corresponding to
+// which for a 640x480 frame costs ~5 ms against Farneback's ~51 ms
+// (bench/vision: BM_FlowCap, three features). "Segment of the flow field corresponding to
 // the blob" is read as the blob's bounding box in the earlier frame, where
 // the flow vectors start.
 //

@@ -60,7 +60,7 @@ class FlowCapNode : public Node {
         .param_float("still_threshold", 0.5, "largest flow in the blob below this (px/frame) = still", 0.0)
         .param_enum("method", {"farneback", "dis"}, "farneback",
                     "dense flow: Farneback's polynomial expansion, or DIS (patch search + variational refinement, "
-                    "~15x cheaper)")
+                    "~10x cheaper over a frame)")
         .param_enum("dis_preset", {"ultrafast", "fast", "medium"}, "fast", "DIS effort (method dis)")
         .param_int("winsize", 15, "Farneback averaging window (px)", 1)
         .param_int("levels", 3, "Farneback pyramid levels beyond the first", 0, 10)

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <thread>
 
 #include "engine/graph_runner.h"
@@ -106,6 +108,26 @@ TEST(Chapter6, DependencyGraphStringsAndCategories) {
   EXPECT_GE(s["categories"].get<int>(), 1);
   EXPECT_TRUE(s.contains("information_gain"));
   EXPECT_EQ(csv_rows(out.output_dir / "occurrence.csv"), 2u);
+  // Hand, block and object all depend on each other (3 edges) only while the block is inside: the
+  // tennis ball and the purple block fall into the upright bucket and are waved with it, and roll or
+  // slide off the flipped one (40 and 42 such windows of 351, and none, at HEAD). A tracker, flow
+  // cap, movement detector or G-test that broke would lose the first or blur the second.
+  std::map<std::string, int> three_edge_windows;
+  std::ifstream edges(out.output_dir / "dependency_edges.csv");
+  std::string line;
+  std::getline(edges, line);
+  ASSERT_EQ(line, "item,object,trial,block,behaviour,row,edges");
+  while (std::getline(edges, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 7u) << line;
+    three_edge_windows[cells[1] + " " + cells[3]] += cells[6] == "3";
+  }
+  for (const std::string block : {"tennis_ball", "purple_block"}) {
+    EXPECT_GE(three_edge_windows["red_bucket " + block], 20) << block;
+    EXPECT_LE(three_edge_windows["red_bucket/flipped " + block], 5) << block;
+  }
 }
 
 TEST(Chapters, SameSeedSameResultsOnAnyThreadCount) {
