@@ -20,9 +20,9 @@
 // expansion (the default) or DIS (Kroeger et al. 2016: coarse-to-fine patch
 // search, then a variational refinement, as Sun et al.'s is variational),
 // which for a 640x480 frame costs ~5 ms against Farneback's ~51 ms
-// (bench/vision: BM_FlowCap, three features). "Segment of the flow field corresponding to
-// the blob" is read as the blob's bounding box in the earlier frame, where
-// the flow vectors start.
+// (bench/vision: BM_FlowCap, three features). "Segment of the flow field
+// corresponding to the blob" is read as the blob's bounding box in the
+// earlier frame, where the flow vectors start.
 //
 // Determinism: OpenCV's Farneback splits its smoothing passes into row
 // stripes by thread count, which changes the last bits of the flow, and DIS
@@ -114,9 +114,10 @@ class FlowCap {
 // Dense Farneback flow (CV_32FC2) from prev to next (CV_8UC1 grey images).
 cv::Mat farneback_flow(const cv::Mat& prev_gray, const cv::Mat& next_gray, const FlowCapOptions& options);
 
-// DIS needs images this long on one side at least; FlowCap grows smaller regions to it.
+// OpenCV's DIS refuses images under 12 px on both sides; FlowCap keeps its frames and regions at
+// least this long on each (a smaller region is grown about its centre inside the frame).
 inline constexpr int kMinDisSide = 16;
-// Dense DIS flow (CV_32FC2) from prev to next (CV_8UC1 grey images, one side >= kMinDisSide).
+// Dense DIS flow (CV_32FC2) from prev to next (CV_8UC1 grey images of the same size, one side >= 12 px).
 cv::Mat dis_flow(const cv::Mat& prev_gray, const cv::Mat& next_gray, DisPreset preset);
 
 // The options' method.
