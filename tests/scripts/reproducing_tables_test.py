@@ -5,6 +5,7 @@
 """
 import json
 import pathlib
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -30,6 +31,9 @@ class ReproducingTables(unittest.TestCase):
         self.dir = pathlib.Path(tempfile.mkdtemp())
         self.doc = self.dir / "doc.md"
         self.doc.write_text("# Title\n\n<!-- tables:begin -->\nold\n<!-- tables:end -->\n\nprose\n")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
 
     def run_script(self, *args):
         subprocess.run([sys.executable, SCRIPT, *args, "--write", str(self.doc)], check=True)
