@@ -8,12 +8,18 @@
 
 namespace grounded::vision::bench {
 
+// Where the shapes are in the unshifted frame (boxes; the block is the circle inside its box).
+inline const cv::Rect kHandBox(300, 60, 70, 90);
+inline const cv::Rect kBlockBox(316, 216, 29, 29);
+inline const cv::Rect kObjectBox(260, 200, 140, 120);
+
 inline cv::Mat frame(cv::Point shift = {0, 0}) {
   cv::Mat img(480, 640, CV_8UC3, cv::Scalar(90, 120, 150));
   for (int y = 0; y < img.rows; y += 8) cv::line(img, {0, y}, {img.cols - 1, y}, cv::Scalar(80, 110, 140));
-  cv::rectangle(img, cv::Rect(cv::Point(260, 200) + shift, cv::Size(140, 120)), cv::Scalar(200, 60, 20), cv::FILLED);  // object (blue)
-  cv::circle(img, cv::Point(330, 230) + shift, 14, cv::Scalar(20, 20, 210), cv::FILLED);                               // block (red)
-  cv::rectangle(img, cv::Rect(cv::Point(300, 60) + shift, cv::Size(70, 90)), cv::Scalar(40, 200, 230), cv::FILLED);    // hand (yellow)
+  const cv::Rect block = kBlockBox + shift;
+  cv::rectangle(img, kObjectBox + shift, cv::Scalar(200, 60, 20), cv::FILLED);  // object (blue)
+  cv::circle(img, (block.tl() + block.br()) / 2, block.width / 2, cv::Scalar(20, 20, 210), cv::FILLED);  // block (red)
+  cv::rectangle(img, kHandBox + shift, cv::Scalar(40, 200, 230), cv::FILLED);  // hand (yellow)
   return img;
 }
 

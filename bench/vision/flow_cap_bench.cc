@@ -13,10 +13,14 @@ namespace {
 
 using namespace grounded::vision;
 
+// The three shapes of bench_frame.h, moved by s: their boxes and centres, as the tracker gives them.
 std::vector<RawPosition> features(cv::Point s) {
-  return {{Eigen::Vector2d(335 + s.x, 105 + s.y), cv::Rect(cv::Point(300, 60) + s, cv::Size(70, 90))},
-          {Eigen::Vector2d(330 + s.x, 230 + s.y), cv::Rect(cv::Point(316, 216) + s, cv::Size(29, 29))},
-          {Eigen::Vector2d(330 + s.x, 260 + s.y), cv::Rect(cv::Point(260, 200) + s, cv::Size(140, 120))}};
+  std::vector<RawPosition> out;
+  for (const cv::Rect& box : {bench::kHandBox, bench::kBlockBox, bench::kObjectBox}) {
+    const cv::Rect b = box + s;
+    out.push_back({Eigen::Vector2d(b.x + 0.5 * b.width, b.y + 0.5 * b.height), b});
+  }
+  return out;
 }
 
 // state.range(0): 0 Farneback, 1 DIS (fast); state.range(1): roi_margin (-1 = whole frame).

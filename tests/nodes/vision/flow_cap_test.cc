@@ -33,14 +33,11 @@ struct FlowRun {
   std::vector<double> raw_x, out_x, max_flow;
 };
 
-FlowRun track(const std::vector<cv::Point>& path, int flicker_frame, FlowMethod method, int roi_margin = -1) {
+FlowRun track(const std::vector<cv::Point>& path, int flicker_frame, const FlowCapOptions& options) {
   BlobTrackerOptions o;
   o.features = {{"block", green_range(), 0.0}};
   ColorBlobTracker tracker(o);
-  FlowCapOptions fo;
-  fo.method = method;
-  fo.roi_margin = roi_margin;
-  FlowCap cap(fo);
+  FlowCap cap(options);
   FlowRun run;
   for (size_t t = 0; t < path.size(); ++t) {
     const cv::Mat img = frame(path[t], int(t) == flicker_frame);
@@ -71,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(Methods, FlowCapWith, ::testing::Values(FlowMethod::far
 
 TEST_P(FlowCapWith, StillBlobIgnoresAColourFlicker) {
   std::vector<cv::Point> path(8, cv::Point(100, 100));
-  const FlowRun r = track(path, 4, GetParam());
+  const FlowRun r = track(path, 4, options());
   EXPECT_NEAR(r.raw_x[4], 260, 1.0);  // the tracker jumps to the flicker
   EXPECT_NEAR(r.raw_x[0], 100, 1.0);
   for (size_t t = 0; t < path.size(); ++t) EXPECT_EQ(r.out_x[t], r.raw_x[0]) << "frame " << t;
@@ -80,12 +77,12 @@ TEST_P(FlowCapWith, StillBlobIgnoresAColourFlicker) {
 TEST_P(FlowCapWith, MovingBlobPassesThroughAndAFlickerJumpIsCapped) {
   std::vector<cv::Point> path;
   for (int t = 0; t < 10; ++t) path.emplace_back(60 + 4 * t, 100);
-  const FlowRun clean = track(path, -1, GetParam());
+  const FlowRun clean = track(path, -1, options());
   for (size_t t = 1; t < path.size(); ++t) {
     EXPECT_GT(clean.max_flow[t], 2.0) << "the flow sees the motion, frame " << t;
     EXPECT_NEAR(clean.out_x[t], path[t].x, 1.0) << "frame " << t;
   }
-  const FlowRun flick = track(path, 6, GetParam());
+  const FlowRun flick = track(path, 6, options());
   EXPECT_NEAR(flick.raw_x[6], 260, 1.0);
   const double step = flick.out_x[6] - flick.out_x[5];
   EXPECT_GT(step, 0.0);
@@ -104,7 +101,7 @@ TEST_P(FlowCapWith, FlowAroundTheBlobsOnlyGivesTheSameTrack) {
   std::vector<cv::Point> path;
   for (int t = 0; t < 10; ++t) path.emplace_back(60 + 4 * t, 100);
   for (int flicker : {-1, 6}) {
-    const FlowRun whole = track(path, flicker, GetParam()), roi = track(path, flicker, GetParam(), 64);
+    const FlowRun whole = track(path, flicker, options()), roi = track(path, flicker, options(64));
     const double tolerance = GetParam() == FlowMethod::dis ? 2.0 : 0.5;
     for (size_t t = 0; t < path.size(); ++t) {
       EXPECT_NEAR(roi.out_x[t], whole.out_x[t], tolerance) << "frame " << t << " flicker " << flicker;
