@@ -12,8 +12,16 @@ GraspResult grasp_block(Robot& robot, const Eigen::Vector2d& block_xy, const Gra
   r.span = {"grasp_block", robot.now_ns(), 0};
   Arm& arm = robot.arm();
   robot.hand().open();
-  arm.move_cartesian(palm_down_at({block_xy.x(), block_xy.y(), o.approach_height}, o.yaw));
-  robot.wait(o.approach_s);
+  // Across in a straight line at the hand's height (at least clear_height), then straight down to
+  // approach_height. The ready pose holds the hand over the object's mark, and a joint-space move
+  // from there dipped while it went out: its open fingers caught the rim of chapter 4's big red
+  // bucket (30 cm across) and knocked it over in 9 of 20 trials, before the block was grasped.
+  const Eigen::Vector3d here = arm.grasp_pose().translation();
+  const double across_s = o.approach_s * 2 / 3;
+  arm.move_linear(palm_down_at({block_xy.x(), block_xy.y(), std::max(here.z(), o.clear_height)}, o.yaw), across_s);
+  robot.wait(across_s);
+  arm.move_linear(palm_down_at({block_xy.x(), block_xy.y(), o.approach_height}, o.yaw), o.approach_s - across_s);
+  robot.wait(o.approach_s - across_s);
   arm.move_linear(palm_down_at({block_xy.x(), block_xy.y(), o.grasp_height}, o.yaw), o.descend_s);
   robot.wait(o.descend_s);
   robot.hand().grasp(o.force_limit_n);

@@ -18,6 +18,7 @@
 namespace grounded::hal {
 
 struct GraspBlockOptions {
+  double clear_height = 0.35;     // m: the least height of the move across to above the block (above everything)
   double approach_height = 0.25;  // m: above the block before descending
   double grasp_height = 0.085;    // m: open fingertips just clear the table
   double lift_height = 0.30;      // m: after closing
@@ -31,7 +32,8 @@ struct GraspResult {
   BehaviourSpan span;
   bool grasped = false;  // Hand::grasp_succeeded() after the lift
 };
-// Opens the hand, goes above block_xy, descends in a straight line, closes, lifts straight up.
+// Opens the hand, goes across to above block_xy at clear_height or higher and down to approach_height
+// (approach_s in all), descends in a straight line, closes, lifts straight up.
 GraspResult grasp_block(Robot& robot, const Eigen::Vector2d& block_xy, const GraspBlockOptions& options = {});
 
 struct PositionAboveOptions {

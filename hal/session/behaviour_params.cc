@@ -16,7 +16,8 @@ struct Field {
 const std::vector<Field>& fields() {
 #define GROUNDED_FIELD(b, f) Field{#b "." #f, [](BehaviourParams& p) { return &p.b.f; }}
   static const std::vector<Field> all = {
-      GROUNDED_FIELD(grasp_block, approach_height), GROUNDED_FIELD(grasp_block, grasp_height),
+      GROUNDED_FIELD(grasp_block, clear_height),    GROUNDED_FIELD(grasp_block, approach_height),
+      GROUNDED_FIELD(grasp_block, grasp_height),
       GROUNDED_FIELD(grasp_block, lift_height),     GROUNDED_FIELD(grasp_block, yaw),
       GROUNDED_FIELD(grasp_block, approach_s),      GROUNDED_FIELD(grasp_block, descend_s),
       GROUNDED_FIELD(grasp_block, close_s),         GROUNDED_FIELD(grasp_block, lift_s),

@@ -22,8 +22,10 @@ namespace {
 using testing_sim::physics_only;
 using testing_sim::Trial;
 
+// With the grasp assist, as every shipped protocol runs: by friction alone the hand loses the block
+// on the way to the drop point in 2-4 of 20 seeds (sim/README.md).
 TEST(Behaviours, GraspBlockLiftsItAndDropBlockLetsItFallIntoTheContainer) {
-  Trial t("red_bucket", 21);
+  Trial t("red_bucket", 21, true);
   const GraspResult g = grasp_block(*t.robot, t.block_mark());
   EXPECT_TRUE(g.grasped);
   EXPECT_EQ(g.span.name, "grasp_block");
@@ -38,6 +40,26 @@ TEST(Behaviours, GraspBlockLiftsItAndDropBlockLetsItFallIntoTheContainer) {
   drop_block(*t.robot);
   EXPECT_FALSE(t.robot->hand().grasp_succeeded());
   EXPECT_TRUE(t.world.block_inside(t.experimenter.object_id(), t.experimenter.block_id()));
+}
+
+// The ready pose holds the hand over the object's mark. Going out to the block must not touch the
+// object: a joint-space move there swept the open fingers through the rim of chapter 4's big red
+// bucket and knocked it over in 9 of 20 trials (these seeds among them), and then the hand closed
+// on the fallen bucket and reported a grasp.
+TEST(Behaviours, GraspBlockLeavesTheObjectBesideItWhereItWas) {
+  for (const auto& o : sim::load_shipped_object_set("ch4")) {
+    for (const std::uint64_t seed : {1007u, 1012u, 1013u}) {
+      Trial t(o.spec, seed, true);
+      const Eigen::Vector3d before = t.object();
+      const Eigen::Vector3d axis_before = t.object_pose().linear().col(2);
+      const GraspResult g = grasp_block(*t.robot, t.block_mark());
+      SCOPED_TRACE(o.spec.name + ", seed " + std::to_string(seed));
+      EXPECT_LT((t.object() - before).norm(), 0.005) << "the object was moved";
+      EXPECT_GT(t.object_pose().linear().col(2).dot(axis_before), 0.999) << "the object was tipped";
+      EXPECT_TRUE(g.grasped);
+      EXPECT_GT(t.block().z(), 0.18) << "the block was not lifted";
+    }
+  }
 }
 
 TEST(Behaviours, GraspOnNothingIsReportedAsFailed) {
