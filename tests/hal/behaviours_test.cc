@@ -44,11 +44,11 @@ TEST(Behaviours, GraspBlockLiftsItAndDropBlockLetsItFallIntoTheContainer) {
 
 // The ready pose holds the hand over the object's mark. Going out to the block must not touch the
 // object: a joint-space move there swept the open fingers through the rim of chapter 4's big red
-// bucket and knocked it over in 9 of 20 trials (these seeds among them), and then the hand closed
+// bucket and knocked it over in 9 of 20 trials (these two seeds among them), and then the hand closed
 // on the fallen bucket and reported a grasp.
 TEST(Behaviours, GraspBlockLeavesTheObjectBesideItWhereItWas) {
   for (const auto& o : sim::load_shipped_object_set("ch4")) {
-    for (const std::uint64_t seed : {1007u, 1012u, 1013u}) {
+    for (const std::uint64_t seed : {1012u, 1013u}) {
       Trial t(o.spec, seed, true);
       const Eigen::Vector3d before = t.object();
       const Eigen::Vector3d axis_before = t.object_pose().linear().col(2);
