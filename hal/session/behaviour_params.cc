@@ -17,11 +17,11 @@ const std::vector<Field>& fields() {
 #define GROUNDED_FIELD(b, f) Field{#b "." #f, [](BehaviourParams& p) { return &p.b.f; }}
   static const std::vector<Field> all = {
       GROUNDED_FIELD(grasp_block, clear_height),    GROUNDED_FIELD(grasp_block, approach_height),
-      GROUNDED_FIELD(grasp_block, grasp_height),
-      GROUNDED_FIELD(grasp_block, lift_height),     GROUNDED_FIELD(grasp_block, yaw),
-      GROUNDED_FIELD(grasp_block, approach_s),      GROUNDED_FIELD(grasp_block, descend_s),
-      GROUNDED_FIELD(grasp_block, close_s),         GROUNDED_FIELD(grasp_block, lift_s),
-      GROUNDED_FIELD(grasp_block, force_limit_n),   GROUNDED_FIELD(position_above, drop_height),
+      GROUNDED_FIELD(grasp_block, grasp_height),    GROUNDED_FIELD(grasp_block, lift_height),
+      GROUNDED_FIELD(grasp_block, yaw),             GROUNDED_FIELD(grasp_block, approach_s),
+      GROUNDED_FIELD(grasp_block, descend_s),       GROUNDED_FIELD(grasp_block, close_s),
+      GROUNDED_FIELD(grasp_block, lift_s),          GROUNDED_FIELD(grasp_block, force_limit_n),
+      GROUNDED_FIELD(position_above, drop_height),
       GROUNDED_FIELD(position_above, move_s),       GROUNDED_FIELD(position_above, release_tilt),
       GROUNDED_FIELD(drop_block, settle_s),
       GROUNDED_FIELD(push, distance),               GROUNDED_FIELD(push, gap),
