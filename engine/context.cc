@@ -127,8 +127,7 @@ std::filesystem::path Context::output_path(const std::string& path) const {
 }
 
 std::filesystem::path Context::input_path(const std::string& path) const {
-  const std::filesystem::path p(path);
-  return p.is_absolute() ? p : rt_->shared->graph_dir / p;
+  return ParamCheckEnv{rt_->shared->graph_dir}.input_path(path);
 }
 
 const nlohmann::json& Context::hal() const { return rt_->shared->graph->spec.hal; }
@@ -153,8 +152,10 @@ void Context::note(const std::string& text) const {
 }
 
 Status node_error(const Context& ctx, const std::string& message) {
-  return Error("node '" + ctx.node_id() + "' (" + ctx.node_type() + ") at t=" + std::to_string(ctx.timestamp()) +
-               " ns: " + message);
+  // While it opens (or closes having seen nothing) a node has no time to name.
+  const std::string when =
+      ctx.timestamp() == kTimestampMin ? "before its first packet" : "at t=" + std::to_string(ctx.timestamp()) + " ns";
+  return Error("node '" + ctx.node_id() + "' (" + ctx.node_type() + ") " + when + ": " + message);
 }
 
 }  // namespace grounded

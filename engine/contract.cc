@@ -37,6 +37,16 @@ Contract& Contract::output(std::string name, std::string type, std::string doc) 
   return *this;
 }
 
+std::filesystem::path ParamCheckEnv::input_path(const std::string& path) const {
+  const std::filesystem::path p(path);
+  return p.is_absolute() ? p : graph_dir / p;
+}
+
+Contract& Contract::check_params(ParamsCheck check) {
+  params_check_ = std::move(check);
+  return *this;
+}
+
 Contract& Contract::add_param(ParamSpec spec) {
   if (find_param(spec.name)) {
     std::fprintf(stderr, "grounded: node type %s declares parameter '%s' twice\n", type_.c_str(), spec.name.c_str());

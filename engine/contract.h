@@ -3,6 +3,8 @@
 // node declares here is all a user needs to wire it.
 #pragma once
 
+#include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +35,22 @@ struct ParamSpec {
   bool required() const { return !default_value.has_value(); }
 };
 
+// A check of a node's params beyond their kinds and ranges: the names a node resolves itself (a
+// protocol file, the objects in it, behaviour fields). Validation runs it on every node whose
+// params passed the declared checks, so `grounded validate` finds a misspelt name and `run`
+// stops before any node opens; each problem is reported at the param's line.
+struct ParamProblem {
+  std::string param;   // the declared param at fault
+  std::string reason;
+};
+struct ParamCheckEnv {
+  std::filesystem::path graph_dir;  // Context::input_path's base
+  std::filesystem::path input_path(const std::string& path) const;  // as Context::input_path
+};
+// `params` holds every declared param, defaults filled in. A check that throws is reported as
+// a problem of the node.
+using ParamsCheck = std::function<std::vector<ParamProblem>(const nlohmann::json& params, const ParamCheckEnv& env)>;
+
 class Contract {
  public:
   Contract(std::string type, std::string summary) : type_(std::move(type)), summary_(std::move(summary)) {}
@@ -56,12 +74,15 @@ class Contract {
   Contract& param_list(std::string name, ParamKind list_kind, std::optional<nlohmann::json> def, std::string doc,
                        std::optional<double> min = {}, std::optional<double> max = {});
   Contract& param_any(std::string name, std::optional<nlohmann::json> def, std::string doc);
+  // The node's own check of its params (ParamsCheck); one per contract.
+  Contract& check_params(ParamsCheck check);
 
   const std::string& type() const { return type_; }
   const std::string& summary() const { return summary_; }
   const std::vector<PortSpec>& inputs() const { return inputs_; }
   const std::vector<PortSpec>& outputs() const { return outputs_; }
   const std::vector<ParamSpec>& params() const { return params_; }
+  const ParamsCheck& params_check() const { return params_check_; }
 
   const PortSpec* find_input(std::string_view name) const;
   const PortSpec* find_output(std::string_view name) const;
@@ -82,6 +103,7 @@ class Contract {
   std::vector<PortSpec> inputs_;
   std::vector<PortSpec> outputs_;
   std::vector<ParamSpec> params_;
+  ParamsCheck params_check_;
 };
 
 }  // namespace grounded

@@ -461,6 +461,11 @@ GraphSpec load_graph_file(const std::string& path, const LoadOptions& options, D
   return load_graph_text(text, path, options, diagnostics);
 }
 
+std::filesystem::path GraphSpec::dir() const {
+  const std::filesystem::path d = std::filesystem::path(file).parent_path();
+  return d.empty() ? std::filesystem::path(".") : d;
+}
+
 nlohmann::json GraphSpec::expanded() const {
   json nodes_json = json::array();
   for (const auto& n : nodes) {

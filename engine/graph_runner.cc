@@ -82,8 +82,7 @@ Status check_replayed_source(const ValidatedGraph& g, int n, const std::string& 
   in.log_truncated = reader.truncated();
   in.truncated_at = reader.truncated_at_offset();
   in.node_seed = node_seed(g.spec.seed, node.spec.id);
-  in.graph_dir = fs::path(g.spec.file).parent_path();
-  if (in.graph_dir.empty()) in.graph_dir = ".";
+  in.graph_dir = g.spec.dir();
   const auto& outs = node.type->contract.outputs();
   for (size_t p = 0; p < outs.size(); ++p) {
     const int s = node.output_streams[p];

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +61,8 @@ struct GraphSpec {
 
   // The expanded graph as JSON (what actually ran; stored in logs).
   nlohmann::json expanded() const;
+  // The folder relative file params are read from: the graph file's own ("." for a bare name).
+  std::filesystem::path dir() const;
 };
 
 // Errors found while loading or validating, in the order found.

@@ -119,6 +119,7 @@ class Validator {
     resolve_node_types();
     check_unique_ids();
     check_params();
+    run_params_checks();
     resolve_streams();
     check_inputs_fed();
     check_types();
@@ -185,6 +186,36 @@ class Validator {
           n.params[p.name] = *p.default_value;
       }
     }
+  }
+
+  // The nodes' own checks (Contract::check_params), on nodes whose params all passed the
+  // declared ones: a check reads every param, and a missing or mistyped one is reported already.
+  void run_params_checks() {
+    const ParamCheckEnv env{graph_.spec.dir()};
+    for (auto& n : graph_.nodes) {
+      if (!n.type || !n.type->contract.params_check() || !params_passed(n)) continue;
+      std::vector<ParamProblem> problems;
+      try {
+        problems = n.type->contract.params_check()(n.params, env);
+      } catch (const std::exception& e) {
+        diag_.add(who(n.spec) + ": " + e.what(), n.spec.where);
+        continue;
+      }
+      for (const auto& p : problems) {
+        SourceLocation where = n.spec.where;
+        for (const auto& e : n.spec.params)
+          if (e.name == p.param) where = e.where;
+        diag_.add(who(n.spec) + ": param '" + p.param + "': " + p.reason, where);
+      }
+    }
+  }
+
+  static bool params_passed(const NodeInstance& n) {
+    for (const auto& p : n.type->contract.params())
+      if (!n.params.contains(p.name)) return false;
+    for (const auto& e : n.spec.params)
+      if (e.broken || !n.params.contains(e.name)) return false;
+    return true;
   }
 
   void resolve_streams() {

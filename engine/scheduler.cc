@@ -45,8 +45,7 @@ class Run {
     shared_.graph = &g;
     shared_.pool = &pool_;
     shared_.output_dir = o.output_dir;
-    shared_.graph_dir = std::filesystem::path(g.spec.file).parent_path();
-    if (shared_.graph_dir.empty()) shared_.graph_dir = ".";
+    shared_.graph_dir = g.spec.dir();
     shared_.progress = o.progress;
     streams_.resize(g.streams.size());
     report_.packets_per_stream.assign(g.streams.size(), 0);

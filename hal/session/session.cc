@@ -18,7 +18,9 @@ namespace {
 // Mixes one part of a trial's identity into its seed (SplitMix64's output function).
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return sim::mix64(h + 0x9E3779B97F4A7C15ull * v); }
 
-std::vector<sim::LabelledObject> select_objects(const Protocol& p) {
+}  // namespace
+
+std::vector<sim::LabelledObject> session_objects(const Protocol& p) {
   auto all = names_a_file(p.object_set) ? sim::load_object_set(p.object_set) : sim::load_shipped_object_set(p.object_set);
   if (p.objects.empty()) return all;
   std::vector<sim::LabelledObject> out;
@@ -33,7 +35,18 @@ std::vector<sim::LabelledObject> select_objects(const Protocol& p) {
   return out;
 }
 
-}  // namespace
+std::vector<sim::BlockSpec> session_blocks(const Protocol& p) {
+  const auto shipped = sim::load_shipped_blocks();
+  std::vector<sim::BlockSpec> out;
+  for (const auto& b : p.blocks) {
+    try {
+      out.push_back(sim::find_block(shipped, b));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(protocol_where(p, p.blocks_line, p.blocks_line > 0 ? "blocks" : "blocks (a session's subset)") + e.what());
+    }
+  }
+  return out;
+}
 
 Session::Session(Protocol protocol, SessionOptions options) : Session(std::move(protocol), std::move(options), nullptr) {}
 
@@ -41,15 +54,8 @@ Session::Session(Protocol protocol, SessionOptions options, std::unique_ptr<Sess
     : protocol_(std::move(protocol)), options_(std::move(options)) {
   if (options_.trials >= 0) protocol_.trials = options_.trials;
   check_grasp_steps(protocol_);
-  objects_ = select_objects(protocol_);
-  const auto shipped_blocks = sim::load_shipped_blocks();
-  for (const auto& b : protocol_.blocks) {
-    try {
-      blocks_.push_back(sim::find_block(shipped_blocks, b));
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(protocol_where(protocol_, protocol_.blocks_line, protocol_.blocks_line > 0 ? "blocks" : "blocks (a session's subset)") + e.what());
-    }
-  }
+  objects_ = session_objects(protocol_);
+  blocks_ = session_blocks(protocol_);
   const int n_obj = static_cast<int>(objects_.size()), n_blk = static_cast<int>(blocks_.size());
   auto add = [&](int o, int b, std::int64_t t) { schedule_.push_back({o, b, t, false}); };
   if (protocol_.order == TrialOrder::RoundRobin) {

@@ -107,6 +107,12 @@ struct SessionProgress {
   double sim_seconds = 0;
 };
 
+// A protocol's objects (its subset of the object set, in its order; every object when none is
+// chosen) and its blocks, as a session takes them. Throw std::invalid_argument naming the
+// protocol field of a name the object set or the shipped blocks lack.
+std::vector<sim::LabelledObject> session_objects(const Protocol& protocol);
+std::vector<sim::BlockSpec> session_blocks(const Protocol& protocol);
+
 class Session {
  public:
   // Throws std::invalid_argument for an unknown object, block, behaviour parameter or binding, or

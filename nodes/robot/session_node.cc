@@ -116,7 +116,8 @@ class SessionNode : public Node {
         .param_bool("progress", true, "print trials done, rate and time left on stderr")
         .param_int("workers", -1,
                    "worker processes simulating trials on the sim binding (each trial has a world of its own, so "
-                   "the streams are the same for any count); -1: the run's --threads", -1, 256);
+                   "the streams are the same for any count); -1: the run's --threads", -1, 256)
+        .check_params(check_session_params);
   }
 
   Status open(Context& ctx) override {

@@ -1,5 +1,8 @@
 #include "tests/engine/testing_nodes.h"
 
+#include <filesystem>
+#include <stdexcept>
+
 #include "engine/bytes.h"
 #include "engine/registry.h"
 #include "nodes/data/table.h"
@@ -234,6 +237,35 @@ class TruthReader : public Node {
   Status process(Context&) override { return {}; }
 };
 GROUNDED_REGISTER_NODE(TruthReader);
+
+// A node with its own check of its params (Contract::check_params): `words` must be words it
+// knows and `file` a file that exists beside the graph; the word "throw" makes the check throw.
+class Vocabulary : public Node {
+ public:
+  static Contract contract() {
+    return Contract("test.Vocabulary", "knows a few words")
+        .output("out", "Int64", "nothing")
+        .param_list("words", ParamKind::StringList, nlohmann::json::array(), "one, two or three")
+        .param_string("file", "", "a file beside the graph; empty: none")
+        .check_params([](const nlohmann::json& params, const ParamCheckEnv& env) {
+          std::vector<ParamProblem> out;
+          for (const auto& w : params.at("words")) {
+            if (w == "throw") throw std::runtime_error("the check threw");
+            if (w != "one" && w != "two" && w != "three")
+              out.push_back({"words", "'" + w.get<std::string>() + "' is not a word this node knows"});
+          }
+          const auto file = params.at("file").get<std::string>();
+          if (!file.empty() && !std::filesystem::exists(env.input_path(file)))
+            out.push_back({"file", "no file " + env.input_path(file).string()});
+          return out;
+        });
+  }
+  Status process(Context& ctx) override {
+    ctx.stop();
+    return {};
+  }
+};
+GROUNDED_REGISTER_NODE(Vocabulary);
 
 }  // namespace
 }  // namespace grounded::testing
