@@ -39,6 +39,8 @@ int output_port(const NodeRuntime* rt, std::string_view name) {
 const std::string& Context::node_id() const { return rt_->inst->spec.id; }
 const std::string& Context::node_type() const { return rt_->inst->spec.type; }
 
+const nlohmann::json& Context::params() const { return rt_->inst->params; }
+
 const nlohmann::json& Context::param_json(std::string_view name) const {
   const auto it = rt_->inst->params.find(std::string(name));
   if (it == rt_->inst->params.end()) misuse(rt_, "reads undeclared param '" + std::string(name) + "'");

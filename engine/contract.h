@@ -51,6 +51,17 @@ struct ParamCheckEnv {
 // a problem of the node.
 using ParamsCheck = std::function<std::vector<ParamProblem>(const nlohmann::json& params, const ParamCheckEnv& env)>;
 
+// The usual body of a check: run the parser that open() will run; what it throws is `param`'s
+// problem (appended to `out`).
+template <class Parse>
+void check_parse(std::vector<ParamProblem>& out, const std::string& param, Parse&& parse) {
+  try {
+    parse();
+  } catch (const std::exception& e) {
+    out.push_back({param, e.what()});
+  }
+}
+
 class Contract {
  public:
   Contract(std::string type, std::string summary) : type_(std::move(type)), summary_(std::move(summary)) {}

@@ -57,6 +57,8 @@ class Context {
 
   // --- parameters (validated at load; defaults filled in) -----------------
   const nlohmann::json& param_json(std::string_view name) const;
+  // Every declared param by name, as the node's params check saw them (Contract::check_params).
+  const nlohmann::json& params() const;
   template <class T>
   T param(std::string_view name) const {
     return param_json(name).get<T>();

@@ -1,6 +1,7 @@
 // io.ReadWav: WAV files (integer PCM, via libsndfile) as Audio packets, one
 // per file, in the order given; the channel average when a file is not mono.
 #include <algorithm>
+#include <filesystem>
 
 #include "engine/registry.h"
 #include "nodes/audio/wav.h"
@@ -21,13 +22,23 @@ class ReadWavNode : public Node {
                       "object of the interactions (trials count up from 'trial'); empty: from each file name, "
                       "<object>_<trial>.wav, or the whole stem as object with trial 0")
         .param_int("trial", -1, "with 'object': trial of the first file (the next ones count up); -1: 0", -1, 1e9)
-        .param_string("behaviour", "", "behaviour recorded (metadata)");
+        .param_string("behaviour", "", "behaviour recorded (metadata)")
+        .check_params([](const nlohmann::json& params, const ParamCheckEnv& env) {
+          std::vector<ParamProblem> out;
+          const auto path = params.at("path").get<std::string>();
+          const auto paths = params.at("paths").get<std::vector<std::string>>();
+          if (path.empty() && paths.empty()) out.push_back({"path", "give a WAV file in 'path' or a list in 'paths'"});
+          const auto missing = [&](const std::string& p) { return !std::filesystem::exists(env.input_path(p)); };
+          if (!path.empty() && missing(path)) out.push_back({"path", "no file " + env.input_path(path).string()});
+          for (const auto& p : paths)
+            if (missing(p)) out.push_back({"paths", "no file " + env.input_path(p).string()});
+          return out;
+        });
   }
 
   Status open(Context& ctx) override {
     if (!ctx.param<std::string>("path").empty()) paths_.push_back(ctx.param<std::string>("path"));
     for (const auto& p : ctx.param<std::vector<std::string>>("paths")) paths_.push_back(p);
-    if (paths_.empty()) return node_error(ctx, "give a WAV file in 'path' or a list in 'paths'");
     return {};
   }
 

@@ -22,14 +22,19 @@ class WriteImageNode : public Node {
                       "red_bucket/flipped) makes a folder")
         .param_enum("once_per", {"packet", "object", "interaction"}, "packet",
                     "packet: every frame; object: only the first frame of each object; interaction: the first "
-                    "of each (object, trial, behaviour)");
+                    "of each (object, trial, behaviour)")
+        .check_params([](const nlohmann::json& params, const ParamCheckEnv&) {
+          std::vector<ParamProblem> out;
+          const auto path = params.at("path").get<std::string>();
+          if (path.empty()) out.push_back({"path", "is empty"});
+          else if (!path.ends_with(".png")) out.push_back({"path", "must end in .png, got '" + path + "'"});
+          return out;
+        });
   }
 
   Status open(Context& ctx) override {
     pattern_ = ctx.param<std::string>("path");
     once_per_ = ctx.param<std::string>("once_per");
-    if (pattern_.empty()) return node_error(ctx, "param 'path' is empty");
-    if (!pattern_.ends_with(".png")) return node_error(ctx, "param 'path' must end in .png, got '" + pattern_ + "'");
     return {};
   }
 

@@ -122,10 +122,7 @@ class SessionNode : public Node {
 
   Status open(Context& ctx) override {
     return data::guarded(ctx, "", [&]() -> Status {
-      nlohmann::json params = nlohmann::json::object();
-      const Contract c = contract();  // kept: params() refers into it
-      for (const auto& spec : c.params()) params[spec.name] = ctx.param_json(spec.name);
-      SessionSetup setup = session_setup(params, [&](const std::string& f) { return ctx.input_path(f); }, ctx.seed());
+      SessionSetup setup = session_setup(ctx.params(), [&](const std::string& f) { return ctx.input_path(f); }, ctx.seed());
       hal::Protocol& p = setup.protocol;
       hal::SessionOptions& o = setup.options;
       o.binding = binding_of(ctx);

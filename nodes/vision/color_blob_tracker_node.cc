@@ -48,6 +48,13 @@ std::vector<TrackedFeature> parse_features(const nlohmann::json& j) {
   return out;
 }
 
+BlobTrackerOptions tracker_options(const nlohmann::json& params) {
+  BlobTrackerOptions o;
+  o.features = parse_features(params.at("features"));
+  o.min_area = params.at("min_area").get<int>();
+  return o;
+}
+
 }  // namespace
 
 class ColorBlobTrackerNode : public Node {
@@ -69,15 +76,18 @@ class ColorBlobTrackerNode : public Node {
         .param_any("features", std::nullopt,
                    "tracked features: [{name, h: [min, max], s: [min, max], v: [min, max], expected_area}] in "
                    "OpenCV HSV (H 0..179, wraps when min > max; S, V 0..255); the experimenter's colours")
-        .param_int("min_area", 20, "blobs smaller than this (px) count as not seen", 1);
+        .param_int("min_area", 20, "blobs smaller than this (px) count as not seen", 1)
+        .check_params([](const nlohmann::json& params, const ParamCheckEnv&) {
+          std::vector<ParamProblem> out;
+          // the tracker checks the ranges, names and areas as it is made
+          check_parse(out, "features", [&] { ColorBlobTracker{tracker_options(params)}; });
+          return out;
+        });
   }
 
   Status open(Context& ctx) override {
     return data::guarded(ctx, "", [&]() -> Status {
-      BlobTrackerOptions o;
-      o.features = parse_features(ctx.param_json("features"));
-      o.min_area = ctx.param<int>("min_area");
-      tracker_ = std::make_unique<ColorBlobTracker>(std::move(o));
+      tracker_ = std::make_unique<ColorBlobTracker>(tracker_options(ctx.params()));
       return {};
     });
   }

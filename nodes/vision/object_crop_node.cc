@@ -45,7 +45,14 @@ class ObjectCropNode : public Node {
                     "crop values: metres (0 = missing), or the ZCam's 8-bit depth image: 255 at near_m falling "
                     "linearly to 0 at far_m and beyond, 0 for a missing reading")
         .param_float("near_m", 0.5, "depth_units grey: the near end of the depth window (m)", 0.0)
-        .param_float("far_m", 1.5, "depth_units grey: the far end of the depth window (m)", 0.0);
+        .param_float("far_m", 1.5, "depth_units grey: the far end of the depth window (m)", 0.0)
+        .check_params([](const nlohmann::json& params, const ParamCheckEnv&) {
+          std::vector<ParamProblem> out;
+          const double near = params.at("near_m").get<double>(), far = params.at("far_m").get<double>();
+          if (params.at("depth_units") == "grey" && !(far > near))
+            out.push_back({"far_m", std::to_string(far) + " must be beyond near_m (" + std::to_string(near) + ")"});
+          return out;
+        });
   }
 
   Status open(Context& ctx) override {
@@ -57,8 +64,6 @@ class ObjectCropNode : public Node {
     grey_ = ctx.param<std::string>("depth_units") == "grey";
     near_ = ctx.param<double>("near_m");
     far_ = ctx.param<double>("far_m");
-    if (grey_ && !(far_ > near_))
-      return node_error(ctx, "far_m (" + std::to_string(far_) + ") must be beyond near_m (" + std::to_string(near_) + ")");
     return {};
   }
 

@@ -138,7 +138,8 @@ nodes:
   - {id: wav, type: io.ReadWav, outputs: {audio: a}}
   - {id: j, type: io.WriteJson, inputs: {in: a}}
 )");
-  EXPECT_NE(sigtest::run_error(out).find("give a WAV file in 'path'"), std::string::npos) << sigtest::describe(out);
+  // found by validation, before anything runs
+  EXPECT_NE(out.diagnostics.to_string().find("give a WAV file in 'path'"), std::string::npos) << sigtest::describe(out);
 }
 
 TEST(SpectrogramNode, WindowShorterThanTheFftIsAnErrorNamingTheItem) {

@@ -228,8 +228,8 @@ nodes:
   - {id: src, type: io_test.Emit, params: {packets: [{object: cup}]}, outputs: {image: img}}
   - {id: frames, type: io.WriteImage, params: {path: "{object}.jpg"}, inputs: {in: img}}
 )");
-  ASSERT_FALSE(r.outcome.ok());
-  EXPECT_NE(r.error().find("must end in .png"), std::string::npos) << r.error();
+  ASSERT_FALSE(r.outcome.diagnostics.ok()) << "validation should find it: " << r.error();
+  EXPECT_NE(r.outcome.diagnostics.to_string().find("param 'path': must end in .png"), std::string::npos) << r.error();
 }
 
 // The first frame is the empty table (ObjectCrop's background); the next shows a 10x8 object.

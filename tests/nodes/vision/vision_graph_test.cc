@@ -185,8 +185,9 @@ nodes:
   - {id: tracker, type: vision.ColorBlobTracker, params: {features: [{name: block, h: [0, 300]}]}, inputs: {image: img}, outputs: {track: t}}
   - {id: out, type: io.WriteJson, inputs: {in: t}}
 )");
-  ASSERT_FALSE(out.ok());
-  EXPECT_NE(error_text(out).find("features[0] ('block'): h_max = 300 outside [0, 179]"), std::string::npos)
+  ASSERT_FALSE(out.diagnostics.ok()) << "validation should find it: " << error_text(out);
+  EXPECT_NE(out.diagnostics.to_string().find("node 'tracker': param 'features': features[0] ('block'): h_max = 300 outside [0, 179]"),
+            std::string::npos)
       << error_text(out);
 }
 
