@@ -2,6 +2,7 @@
 // them at validation. Shared by the node and by its replay check (session_replay_node.cc), so a
 // replay builds the session exactly as the node would with the replaying graph's params.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/contract.h"
+#include "engine/suggest.h"
 #include "hal/session/session.h"
 
 namespace grounded::robot {
@@ -80,10 +82,23 @@ inline std::vector<ParamProblem> check_session_params(const nlohmann::json& para
   } catch (const std::exception& e) {
     out.push_back(subset_problem("blocks", "blocks (a session's subset)", e.what()));
   }
-  try {
-    hal::behaviour_params(params.at("behaviour_params").get<std::vector<std::string>>());
-  } catch (const std::exception& e) {
-    out.push_back({"behaviour_params", without(e.what(), "behaviour_params: ")});
+  // Every bad assignment, not only the first; a misspelt field gets the nearest names rather
+  // than all of them (docs/hal.md lists them).
+  const auto fields = hal::behaviour_param_names();
+  hal::BehaviourParams ignored;
+  for (const auto& a : params.at("behaviour_params").get<std::vector<std::string>>()) {
+    const std::string field = a.substr(0, a.find('='));
+    if (a.find('=') != std::string::npos && std::find(fields.begin(), fields.end(), field) == fields.end()) {
+      const std::string near = did_you_mean(field, fields);
+      out.push_back({"behaviour_params", "'" + a + "': unknown behaviour field '" + field + "'" +
+                                             (near.empty() ? " (the fields: docs/hal.md)" : near)});
+      continue;
+    }
+    try {
+      hal::set_behaviour_param(ignored, a);
+    } catch (const std::exception& e) {
+      out.push_back({"behaviour_params", without(e.what(), "behaviour_params: ")});
+    }
   }
   return out;
 }

@@ -48,8 +48,20 @@ TEST(SessionParamsCheck, AnUnknownBehaviourFieldFailsValidationAtItsLine) {
   EXPECT_NE(e.find("g.yaml:7:"), std::string::npos) << e;
   EXPECT_NE(e.find("node 'session': param 'behaviour_params': "), std::string::npos) << e;
   EXPECT_NE(e.find("unknown behaviour field 'grasp_block.clear_hight'"), std::string::npos) << e;
-  EXPECT_NE(e.find("grasp_block.clear_height"), std::string::npos) << e << " (the valid names)";
+  EXPECT_NE(e.find("(did you mean 'grasp_block.clear_height'"), std::string::npos) << e;
   EXPECT_EQ(e.find("wave.times=2"), std::string::npos) << e << " (a good field is not reported)";
+}
+
+TEST(SessionParamsCheck, EveryBadAssignmentIsReported) {
+  const std::string e = errors_with("behaviour_params", "[shake.duraton_s=3, wave.times=2.5, nothing_like_it=1]");
+  EXPECT_NE(e.find("'shake.duraton_s=3': unknown behaviour field 'shake.duraton_s' (did you mean 'shake.duration_s'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("'wave.times=2.5': expected a whole number of cycles"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown behaviour field 'nothing_like_it' (the fields: docs/hal.md)"), std::string::npos) << e;
+  size_t reported = 0;
+  for (size_t at = 0; (at = e.find("param 'behaviour_params'", at)) != std::string::npos; ++at) ++reported;
+  EXPECT_EQ(reported, 3u) << e;
 }
 
 TEST(SessionParamsCheck, ABadBehaviourValueFailsValidation) {
