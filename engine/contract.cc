@@ -1,5 +1,6 @@
 #include "engine/contract.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -40,6 +41,10 @@ Contract& Contract::output(std::string name, std::string type, std::string doc) 
 std::filesystem::path ParamCheckEnv::input_path(const std::string& path) const {
   const std::filesystem::path p(path);
   return p.is_absolute() ? p : graph_dir / p;
+}
+
+bool ParamCheckEnv::wired(const std::string& input) const {
+  return std::find(wired_inputs.begin(), wired_inputs.end(), input) != wired_inputs.end();
 }
 
 Contract& Contract::check_params(ParamsCheck check) {

@@ -36,16 +36,19 @@ struct ParamSpec {
 };
 
 // A check of a node's params beyond their kinds and ranges: the names a node resolves itself (a
-// protocol file, the objects in it, behaviour fields). Validation runs it on every node whose
-// params passed the declared checks, so `grounded validate` finds a misspelt name and `run`
-// stops before any node opens; each problem is reported at the param's line.
+// protocol file, the objects in it, behaviour fields), or a param that goes with an optional
+// input. Validation runs it on every node whose params passed the declared checks, once the
+// streams are resolved, so `grounded validate` finds a misspelt name and `run` stops before any
+// node opens; each problem is reported at the param's line.
 struct ParamProblem {
   std::string param;   // the declared param at fault
   std::string reason;
 };
 struct ParamCheckEnv {
   std::filesystem::path graph_dir;  // Context::input_path's base
+  std::vector<std::string> wired_inputs;  // the node's inputs that a stream feeds
   std::filesystem::path input_path(const std::string& path) const;  // as Context::input_path
+  bool wired(const std::string& input) const;                         // as Context::wired
 };
 // `params` holds every declared param, defaults filled in. A check that throws is reported as
 // a problem of the node.

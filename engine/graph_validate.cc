@@ -119,8 +119,8 @@ class Validator {
     resolve_node_types();
     check_unique_ids();
     check_params();
-    run_params_checks();
     resolve_streams();
+    run_params_checks();
     check_inputs_fed();
     check_types();
     check_ground_truth();
@@ -190,10 +190,14 @@ class Validator {
 
   // The nodes' own checks (Contract::check_params), on nodes whose params all passed the
   // declared ones: a check reads every param, and a missing or mistyped one is reported already.
+  // After resolve_streams, so a check can ask which inputs are wired (ParamCheckEnv::wired).
   void run_params_checks() {
-    const ParamCheckEnv env{graph_.spec.dir()};
     for (auto& n : graph_.nodes) {
       if (!n.type || !n.type->contract.params_check() || !params_passed(n)) continue;
+      ParamCheckEnv env{graph_.spec.dir(), {}};
+      const auto& inputs = n.type->contract.inputs();
+      for (size_t p = 0; p < inputs.size() && p < n.port_slots.size(); ++p)
+        if (!n.port_slots[p].empty()) env.wired_inputs.push_back(inputs[p].name);
       std::vector<ParamProblem> problems;
       try {
         problems = n.type->contract.params_check()(n.params, env);

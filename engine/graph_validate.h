@@ -1,6 +1,6 @@
 // Validation of an expanded graph, as ordered passes that each append errors
 // (so one run reports every problem):
-//   resolve_node_types -> check_unique_ids -> check_params -> run_params_checks -> resolve_streams
+//   resolve_node_types -> check_unique_ids -> check_params -> resolve_streams -> run_params_checks
 //   -> check_inputs_fed -> check_types -> check_ground_truth -> sort_topologically
 // The result holds nodes in a topological order (ties broken by file order),
 // which is the order the scheduler uses for everything observable.

@@ -6,6 +6,7 @@
 // stream, so it arrives after the columns: they are buffered until it does)
 // or from a file saved earlier (`model_path`, the experience curve's reuse).
 #include <deque>
+#include <filesystem>
 
 #include "engine/registry.h"
 #include "nodes/data/signals_node_util.h"
@@ -22,13 +23,22 @@ class SomMapNode : public Node {
         .optional_input("model", "SomModel", "the trained map (or give model_path)")
         .output("sequence", "StateSequence", "node ids of each packet's columns, same metadata")
         .output("sequences", "SequenceSet", "all sequences, items named <object>/<trial>, at end of stream")
-        .param_string("model_path", "", "a saved SOM file to use instead of input 'model'");
+        .param_string("model_path", "", "a saved SOM file to use instead of input 'model'")
+        .check_params([](const nlohmann::json& params, const ParamCheckEnv& env) {
+          std::vector<ParamProblem> out;
+          const auto path = params.at("model_path").get<std::string>();
+          if (!path.empty() && env.wired("model"))
+            out.push_back({"model_path", "give either input 'model' or 'model_path', not both"});
+          else if (path.empty() && !env.wired("model"))
+            out.push_back({"model_path", "no SOM: wire input 'model' or set 'model_path'"});
+          else if (!path.empty() && !std::filesystem::exists(env.input_path(path)))
+            out.push_back({"model_path", "no file " + env.input_path(path).string()});
+          return out;
+        });
   }
 
   Status open(Context& ctx) override {
     const auto path = ctx.param<std::string>("model_path");
-    if (!path.empty() && ctx.wired("model")) return node_error(ctx, "give either input 'model' or 'model_path', not both");
-    if (path.empty() && !ctx.wired("model")) return node_error(ctx, "no SOM: wire input 'model' or set 'model_path'");
     if (!path.empty())
       return data::guarded(ctx, "", [&]() -> Status {
         model_ = load_som_file(ctx.input_path(path).string());
