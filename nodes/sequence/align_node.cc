@@ -18,6 +18,9 @@
 
 namespace grounded::sequence {
 
+constexpr const char* kNeedsGrid =
+    "needleman_wunsch needs the SOM grid: wire input 'model' or set 'grid: [rows, cols]'";
+
 class AlignNode : public Node {
  public:
   static Contract contract() {
@@ -36,7 +39,17 @@ class AlignNode : public Node {
                     "[rows, cols] of the SOM that made the sequences, when input 'model' is not wired", 1, 1e6)
         .param_enum("similarity", {"exponential", "linear"}, "exponential",
                     "cost -> similarity: exp(-c/sigma) or 1 - c, c = cost / (gap (|a| + |b|))")
-        .param_float("sigma", 0.1, "width of the exponential similarity, in normalised cost units", 0.0);
+        .param_float("sigma", 0.1, "width of the exponential similarity, in normalised cost units", 0.0)
+        // Without a model the grid must be given: found here, not at the end of a long run.
+        .check_params([](const nlohmann::json& params, const ParamCheckEnv& env) {
+          std::vector<ParamProblem> out;
+          const auto grid = params.at("grid");
+          const bool aligns = params.at("method") == "needleman_wunsch" && !env.wired("full");
+          if (aligns && !env.wired("model") && grid.size() != 2)
+            out.push_back({"grid", grid.empty() ? kNeedsGrid : "expected [rows, cols], got " + std::to_string(grid.size()) +
+                                                                   " values"});
+          return out;
+        });
   }
 
   Status process(Context& ctx) override {
@@ -84,8 +97,8 @@ class AlignNode : public Node {
       } else if (g.size() == 2) {
         grid = {g[0], g[1]};
       } else {
-        return node_error(ctx, g.empty() ? "needleman_wunsch needs the SOM grid: wire input 'model' or set "
-                                           "'grid: [rows, cols]'"
+        // (validation has checked the grid when 'model' is unwired; here the model never came)
+        return node_error(ctx, g.empty() ? std::string(kNeedsGrid)
                                          : "grid: expected [rows, cols], got " + std::to_string(g.size()) + " values");
       }
     }

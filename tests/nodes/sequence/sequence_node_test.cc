@@ -197,7 +197,8 @@ nodes:
   - {id: align, type: seq.Align, inputs: {sequences: s}, outputs: {matrix: m}}
   - {id: j, type: io.WriteJson, inputs: {in: m}}
 )");
-  EXPECT_NE(sigtest::run_error(no_grid).find("needleman_wunsch needs the SOM grid"), std::string::npos)
+  // found by validation, before anything runs
+  EXPECT_NE(no_grid.diagnostics.to_string().find("param 'grid': needleman_wunsch needs the SOM grid"), std::string::npos)
       << sigtest::describe(no_grid);
   const auto small = run(dir, R"(
 graph: small
