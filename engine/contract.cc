@@ -48,8 +48,18 @@ bool ParamCheckEnv::wired(const std::string& input) const {
 }
 
 Contract& Contract::check_params(ParamsCheck check) {
-  params_check_ = std::move(check);
+  params_checks_.push_back(std::move(check));
   return *this;
+}
+
+Contract& Contract::check_not_below(std::string high, std::string low) {
+  return check_params([high = std::move(high), low = std::move(low)](const nlohmann::json& params, const ParamCheckEnv&) {
+    std::vector<ParamProblem> out;
+    const auto hi = params.at(high).get<std::int64_t>(), lo = params.at(low).get<std::int64_t>();
+    if (hi < lo)
+      out.push_back({high, std::to_string(hi) + " is below " + low + " (" + std::to_string(lo) + ")"});
+    return out;
+  });
 }
 
 Contract& Contract::add_param(ParamSpec spec) {

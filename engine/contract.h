@@ -88,15 +88,17 @@ class Contract {
   Contract& param_list(std::string name, ParamKind list_kind, std::optional<nlohmann::json> def, std::string doc,
                        std::optional<double> min = {}, std::optional<double> max = {});
   Contract& param_any(std::string name, std::optional<nlohmann::json> def, std::string doc);
-  // The node's own check of its params (ParamsCheck); one per contract.
+  // The node's own checks of its params (ParamsCheck); each call adds one, run in order.
   Contract& check_params(ParamsCheck check);
+  // A common one: int param `high` must not be below int param `low` (k_min..k_max).
+  Contract& check_not_below(std::string high, std::string low);
 
   const std::string& type() const { return type_; }
   const std::string& summary() const { return summary_; }
   const std::vector<PortSpec>& inputs() const { return inputs_; }
   const std::vector<PortSpec>& outputs() const { return outputs_; }
   const std::vector<ParamSpec>& params() const { return params_; }
-  const ParamsCheck& params_check() const { return params_check_; }
+  const std::vector<ParamsCheck>& params_checks() const { return params_checks_; }
 
   const PortSpec* find_input(std::string_view name) const;
   const PortSpec* find_output(std::string_view name) const;
@@ -117,7 +119,7 @@ class Contract {
   std::vector<PortSpec> inputs_;
   std::vector<PortSpec> outputs_;
   std::vector<ParamSpec> params_;
-  ParamsCheck params_check_;
+  std::vector<ParamsCheck> params_checks_;
 };
 
 }  // namespace grounded

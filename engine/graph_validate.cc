@@ -193,23 +193,25 @@ class Validator {
   // After resolve_streams, so a check can ask which inputs are wired (ParamCheckEnv::wired).
   void run_params_checks() {
     for (auto& n : graph_.nodes) {
-      if (!n.type || !n.type->contract.params_check() || !params_passed(n)) continue;
+      if (!n.type || n.type->contract.params_checks().empty() || !params_passed(n)) continue;
       ParamCheckEnv env{graph_.spec.dir(), {}};
       const auto& inputs = n.type->contract.inputs();
       for (size_t p = 0; p < inputs.size() && p < n.port_slots.size(); ++p)
         if (!n.port_slots[p].empty()) env.wired_inputs.push_back(inputs[p].name);
-      std::vector<ParamProblem> problems;
-      try {
-        problems = n.type->contract.params_check()(n.params, env);
-      } catch (const std::exception& e) {
-        diag_.add(who(n.spec) + ": " + e.what(), n.spec.where);
-        continue;
-      }
-      for (const auto& p : problems) {
-        SourceLocation where = n.spec.where;
-        for (const auto& e : n.spec.params)
-          if (e.name == p.param) where = e.where;
-        diag_.add(who(n.spec) + ": param '" + p.param + "': " + p.reason, where);
+      for (const auto& check : n.type->contract.params_checks()) {
+        std::vector<ParamProblem> problems;
+        try {
+          problems = check(n.params, env);
+        } catch (const std::exception& e) {
+          diag_.add(who(n.spec) + ": " + e.what(), n.spec.where);
+          continue;
+        }
+        for (const auto& p : problems) {
+          SourceLocation where = n.spec.where;
+          for (const auto& e : n.spec.params)
+            if (e.name == p.param) where = e.where;
+          diag_.add(who(n.spec) + ": param '" + p.param + "': " + p.reason, where);
+        }
       }
     }
   }

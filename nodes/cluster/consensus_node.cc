@@ -24,6 +24,7 @@ class ConsensusNode : public Node {
                 "average NMI of every candidate: rows are methods, columns k = k_min.. (up to k_max or the item count)")
         .param_int("k_min", 2, "smallest number of consensus clusters tried", 1, 100000)
         .param_int("k_max", 10, "largest number of consensus clusters tried", 1, 100000)
+        .check_not_below("k_max", "k_min")
         .param_list("methods", ParamKind::StringList, nlohmann::json{"cspa", "hgpa", "mcla"},
                     "consensus functions to try: cspa, hgpa, mcla")
         .param_int("seed", -1, "partitioner seed; -1 derives it from the graph seed and node id", -1, 9.0e18)

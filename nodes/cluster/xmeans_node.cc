@@ -15,7 +15,8 @@ class XMeansNode : public Node {
         .param_int("k_max", 20, "upper bound on clusters (K_max)", 1, 100000)
         .param_enum("bic", {"pelleg_moore", "pyclustering"}, "pelleg_moore",
                     "BIC: corrected Pelleg-Moore (best global model) or pyclustering's per-cluster variant")
-        .param_int("seed", -1, "k-means++ seed; -1 derives it from the graph seed and node id", -1, 9.0e18);
+        .param_int("seed", -1, "k-means++ seed; -1 derives it from the graph seed and node id", -1, 9.0e18)
+        .check_not_below("k_max", "k_min");
   }
 
   Status process(Context& ctx) override {
@@ -23,9 +24,6 @@ class XMeansNode : public Node {
     XMeansOptions options;
     options.k_min = ctx.param<int>("k_min");
     options.k_max = ctx.param<int>("k_max");
-    if (options.k_max < options.k_min)
-      return node_error(ctx, "k_max (" + std::to_string(options.k_max) + ") is below k_min (" +
-                                 std::to_string(options.k_min) + ")");
     options.bic = ctx.param<std::string>("bic") == "pyclustering" ? BicVariant::pyclustering : BicVariant::pelleg_moore;
     const int64_t seed = ctx.param<int64_t>("seed");
     options.seed = seed >= 0 ? uint64_t(seed) : ctx.seed();

@@ -38,7 +38,9 @@ inline void add_framework_params(Contract& c) {
       .param_int("consensus_k_max", 10, "largest number of consensus clusters tried", 1, 100000)
       .param_bool("skip_single_cluster", true, "consensus leaves out one-cluster categorisations (cluster.Consensus)")
       .param_int("seed", -1, "seed of the draws and of the learning; -1 derives it from the graph seed and node id", -1,
-                 9.0e18);
+                 9.0e18)
+      .check_not_below("categories_max", "categories_min")
+      .check_not_below("consensus_k_max", "consensus_k_min");
 }
 
 inline cluster::StudyOptions framework_options(const Context& ctx, std::uint64_t seed) {
