@@ -28,7 +28,7 @@ std::vector<sim::LabelledObject> session_objects(const Protocol& p) {
     try {
       out.push_back(sim::find_object(all, name));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(protocol_where(p, p.select_line, p.select_line > 0 ? "select" : "objects (a session's subset)") +
+      throw std::invalid_argument(protocol_where(p, p.select_line, p.select_line > 0 ? "select" : kObjectsSubsetField) +
                                   e.what() + " '" + p.object_set + "'");
     }
   }
@@ -42,7 +42,7 @@ std::vector<sim::BlockSpec> session_blocks(const Protocol& p) {
     try {
       out.push_back(sim::find_block(shipped, b));
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(protocol_where(p, p.blocks_line, p.blocks_line > 0 ? "blocks" : "blocks (a session's subset)") + e.what());
+      throw std::invalid_argument(protocol_where(p, p.blocks_line, p.blocks_line > 0 ? "blocks" : kBlocksSubsetField) + e.what());
     }
   }
   return out;

@@ -112,6 +112,9 @@ struct SessionProgress {
 // protocol field of a name the object set or the shipped blocks lack.
 std::vector<sim::LabelledObject> session_objects(const Protocol& protocol);
 std::vector<sim::BlockSpec> session_blocks(const Protocol& protocol);
+// The fields those errors name when the names came from the session's subset, not the file.
+inline constexpr const char* kObjectsSubsetField = "objects (a session's subset)";
+inline constexpr const char* kBlocksSubsetField = "blocks (a session's subset)";
 
 class Session {
  public:

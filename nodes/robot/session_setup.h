@@ -75,12 +75,12 @@ inline std::vector<ParamProblem> check_session_params(const nlohmann::json& para
   try {
     hal::session_objects(p);
   } catch (const std::exception& e) {
-    out.push_back(subset_problem("objects", "objects (a session's subset)", e.what()));
+    out.push_back(subset_problem("objects", hal::kObjectsSubsetField, e.what()));
   }
   try {
     hal::session_blocks(p);
   } catch (const std::exception& e) {
-    out.push_back(subset_problem("blocks", "blocks (a session's subset)", e.what()));
+    out.push_back(subset_problem("blocks", hal::kBlocksSubsetField, e.what()));
   }
   // Every bad assignment, not only the first; a misspelt field gets the nearest names rather
   // than all of them (docs/hal.md lists them).

@@ -18,9 +18,6 @@
 
 namespace grounded::sequence {
 
-constexpr const char* kNeedsGrid =
-    "needleman_wunsch needs the SOM grid: wire input 'model' or set 'grid: [rows, cols]'";
-
 class AlignNode : public Node {
  public:
   static Contract contract() {
@@ -46,8 +43,9 @@ class AlignNode : public Node {
           const auto grid = params.at("grid");
           const bool aligns = params.at("method") == "needleman_wunsch" && !env.wired("full");
           if (aligns && !env.wired("model") && grid.size() != 2)
-            out.push_back({"grid", grid.empty() ? kNeedsGrid : "expected [rows, cols], got " + std::to_string(grid.size()) +
-                                                                   " values"});
+            out.push_back({"grid", grid.empty() ? "needleman_wunsch needs the SOM grid: wire input 'model' or set "
+                                                  "'grid: [rows, cols]'"
+                                                : "expected [rows, cols], got " + std::to_string(grid.size()) + " values"});
           return out;
         });
   }
@@ -97,9 +95,8 @@ class AlignNode : public Node {
       } else if (g.size() == 2) {
         grid = {g[0], g[1]};
       } else {
-        // (validation has checked the grid when 'model' is unwired; here the model never came)
-        return node_error(ctx, g.empty() ? std::string(kNeedsGrid)
-                                         : "grid: expected [rows, cols], got " + std::to_string(g.size()) + " values");
+        // Validation has checked the grid where 'model' is unwired: here it is wired but sent nothing.
+        return node_error(ctx, "input 'model' carried no SOM, and 'grid' gives no [rows, cols] to use instead");
       }
     }
     return data::guarded(ctx, "sequences", [&]() -> Status {
