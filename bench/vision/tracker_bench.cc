@@ -1,6 +1,7 @@
 // Speed of the colour tracker (vision.ColorBlobTracker, the most time-consuming node of a
 // chapter-5 run after the session): one 640x480 ZCam frame with three features (hand, block,
-// object), and its parts — the BGR -> HSV conversion, one range mask, the largest blob of a mask.
+// object), and its parts — the BGR -> HSV conversion, one range mask, the three ranges in one pass,
+// the largest blob of a mask.
 // The frame is drawn from fixed shapes (bench_frame.h), so runs are comparable.
 //   bench_vision --benchmark_filter=Tracker   a whole update (three features)
 //   bench_vision --benchmark_filter=FlowCap   vision.FlowCap's update (flow_cap_bench.cc)
@@ -52,6 +53,16 @@ void BM_RangeMask(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(hsv_mask(hsv, red).data);
 }
 BENCHMARK(BM_RangeMask)->Unit(benchmark::kMillisecond);
+
+// The tracker's segmentation: the three features' ranges in one pass (what three BM_RangeMask-like
+// masks and their boxes cost before).
+void BM_RangeBits(benchmark::State& state) {
+  const cv::Mat hsv = hsv_image(frame());
+  std::vector<HsvRange> ranges;
+  for (const auto& f : three_features().features) ranges.push_back(f.range);
+  for (auto _ : state) benchmark::DoNotOptimize(hsv_range_bits(hsv, ranges).bits.data);
+}
+BENCHMARK(BM_RangeBits)->Unit(benchmark::kMillisecond);
 
 void BM_LargestBlob(benchmark::State& state) {
   const cv::Mat mask = hsv_mask(hsv_image(frame()), HsvRange{100, 130, 120, 255, 80, 255});

@@ -1,5 +1,7 @@
 #include "nodes/vision/blob.h"
 
+#include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -46,17 +48,14 @@ cv::Mat hsv_mask(const cv::Mat& hsv, const HsvRange& r) {
 
 cv::Mat colour_mask(const cv::Mat& bgr, const HsvRange& r) { return hsv_mask(hsv_image(bgr), r); }
 
-Blob largest_blob(const cv::Mat& mask, int min_area) {
-  if (mask.type() != CV_8UC1) throw std::invalid_argument("mask: expected CV_8UC1");
+namespace {
+
+// The largest blob among the components of `mask_in_roi`, a view of a mask whose every set
+// pixel lies in `roi` (so its components are the whole mask's).
+Blob largest_blob_in(const cv::Mat& mask_in_roi, const cv::Rect& roi, int min_area) {
   Blob best;
-  if (mask.empty()) return best;
-  // Label only the box around the mask's set pixels: a tracked block covers a few hundred of a
-  // frame's 307 200 pixels, and labelling the whole frame was most of a tracker's time. The
-  // components inside the box are the image's components, so the result is the same.
-  const cv::Rect roi = cv::boundingRect(mask);
-  if (roi.empty()) return best;
   cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask(roi), labels, stats, centroids, 8, CV_32S);
+  const int n = cv::connectedComponentsWithStats(mask_in_roi, labels, stats, centroids, 8, CV_32S);
   int best_label = -1;
   for (int l = 1; l < n; ++l) {
     const int area = stats.at<int>(l, cv::CC_STAT_AREA);
@@ -87,6 +86,82 @@ Blob largest_blob(const cv::Mat& mask, int min_area) {
   best.x = double(sx) / best.area;
   best.y = double(sy) / best.area;
   return best;
+}
+
+}  // namespace
+
+Blob largest_blob(const cv::Mat& mask, int min_area) {
+  if (mask.type() != CV_8UC1) throw std::invalid_argument("mask: expected CV_8UC1");
+  if (mask.empty()) return {};
+  // Label only the box around the mask's set pixels: a tracked block covers a few hundred of a
+  // frame's 307 200 pixels, and labelling the whole frame was most of a tracker's time. The
+  // components inside the box are the image's components, so the result is the same.
+  const cv::Rect roi = cv::boundingRect(mask);
+  if (roi.empty()) return {};
+  return largest_blob_in(mask(roi), roi, min_area);
+}
+
+RangeBits hsv_range_bits(const cv::Mat& hsv, const std::vector<HsvRange>& ranges) {
+  if (hsv.empty() || hsv.type() != CV_8UC3) throw std::invalid_argument("HSV image: expected a non-empty CV_8UC3 image");
+  if (ranges.size() > 8) throw std::invalid_argument("hsv_range_bits: at most 8 ranges, got " + std::to_string(ranges.size()));
+  // A pixel is in range f when its H, S and V each are (inRange's test, hue wrapping as
+  // hsv_mask's): one table per channel, bit f of an entry saying whether that value passes.
+  std::array<uint8_t, 256> by_h{}, by_s{}, by_v{};
+  for (size_t f = 0; f < ranges.size(); ++f) {
+    const HsvRange& r = ranges[f];
+    const auto bit = uint8_t(1u << f);
+    for (int v = 0; v < 256; ++v) {
+      const bool h_in = r.h_min <= r.h_max ? (v >= r.h_min && v <= r.h_max) : (v >= r.h_min || v <= r.h_max);
+      if (h_in && v <= 179) by_h[size_t(v)] |= bit;  // H > 179 never occurs; inRange's wrap stops at 179
+      if (v >= r.s_min && v <= r.s_max) by_s[size_t(v)] |= bit;
+      if (v >= r.v_min && v <= r.v_max) by_v[size_t(v)] |= bit;
+    }
+  }
+  RangeBits out;
+  out.bits.create(hsv.size(), CV_8UC1);
+  // Which ranges occur in each row and each column: their boxes, without another pass.
+  std::vector<uint8_t> in_row(size_t(hsv.rows), 0), in_col(size_t(hsv.cols), 0);
+  for (int y = 0; y < hsv.rows; ++y) {
+    const uint8_t* p = hsv.ptr<uint8_t>(y);
+    uint8_t* b = out.bits.ptr<uint8_t>(y);
+    uint8_t row_any = 0;
+    for (int x = 0; x < hsv.cols; ++x, p += 3) {
+      const uint8_t m = by_h[p[0]] & by_s[p[1]] & by_v[p[2]];
+      b[x] = m;
+      if (m) {  // most pixels are in no range (table, background)
+        row_any |= m;
+        in_col[size_t(x)] |= m;
+      }
+    }
+    in_row[size_t(y)] = row_any;
+  }
+  out.boxes.resize(ranges.size());
+  for (size_t f = 0; f < ranges.size(); ++f) {
+    const auto bit = uint8_t(1u << f);
+    int y0 = -1, y1 = -1, x0 = -1, x1 = -1;
+    for (int y = 0; y < hsv.rows; ++y)
+      if (in_row[size_t(y)] & bit) {
+        if (y0 < 0) y0 = y;
+        y1 = y;
+      }
+    for (int x = 0; x < hsv.cols; ++x)
+      if (in_col[size_t(x)] & bit) {
+        if (x0 < 0) x0 = x;
+        x1 = x;
+      }
+    if (y0 >= 0) out.boxes[f] = cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+  }
+  return out;
+}
+
+Blob largest_blob(const RangeBits& bits, int f, int min_area) {
+  if (f < 0 || size_t(f) >= bits.boxes.size())
+    throw std::invalid_argument("largest_blob: range " + std::to_string(f) + " of " + std::to_string(bits.boxes.size()));
+  const cv::Rect roi = bits.boxes[size_t(f)];
+  if (roi.empty()) return {};
+  cv::Mat mask;
+  cv::bitwise_and(bits.bits(roi), cv::Scalar(double(1u << f)), mask);  // set (non-zero) where range f holds
+  return largest_blob_in(mask, roi, min_area);
 }
 
 }  // namespace grounded::vision

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -45,5 +46,17 @@ struct Blob {
 // pixels; found = false when there is none. Throws std::invalid_argument for
 // a mask that is not CV_8UC1.
 Blob largest_blob(const cv::Mat& mask, int min_area = 1);
+
+// Up to 8 HSV ranges tested in one pass over an HSV image, for a tracker's features: one mask
+// per range costs a pass (two for a range that wraps around red) and an image each, and the
+// blob search then scans each whole mask again for its box.
+struct RangeBits {
+  cv::Mat bits;                // CV_8UC1: bit f set where range f holds
+  std::vector<cv::Rect> boxes; // per range, the box around its pixels (empty when none)
+};
+// Throws std::invalid_argument for a non-CV_8UC3 image or more than 8 ranges.
+RangeBits hsv_range_bits(const cv::Mat& hsv, const std::vector<HsvRange>& ranges);
+// Exactly largest_blob(hsv_mask(hsv, ranges[f]), min_area), from the bits of that pass.
+Blob largest_blob(const RangeBits& bits, int f, int min_area = 1);
 
 }  // namespace grounded::vision

@@ -55,11 +55,17 @@ const std::vector<FeatureObservation>& ColorBlobTracker::update(const cv::Mat& b
   depth_mode_ = mode;
   current_.assign(options_.features.size(), {});
   const cv::Mat hsv = hsv_image(bgr);  // once for every feature (the conversion costs more than a mask)
+  RangeBits bits;                      // the features' masks, 8 at a time in one pass
   for (size_t f = 0; f < options_.features.size(); ++f) {
     const auto& feature = options_.features[f];
     State& s = state_[f];
     FeatureObservation& o = current_[f];
-    const Blob blob = largest_blob(hsv_mask(hsv, feature.range), options_.min_area);
+    if (f % 8 == 0) {
+      std::vector<HsvRange> ranges;
+      for (size_t g = f; g < std::min(f + 8, options_.features.size()); ++g) ranges.push_back(options_.features[g].range);
+      bits = hsv_range_bits(hsv, ranges);
+    }
+    const Blob blob = largest_blob(bits, int(f % 8), options_.min_area);
     if (blob.found) {
       if (!s.seen) s.expected = feature.expected_area > 0 ? feature.expected_area : double(blob.area);
       s.seen = true;

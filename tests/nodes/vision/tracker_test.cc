@@ -38,6 +38,68 @@ TEST(LargestBlob, TieGoesToTheTopmostThenLeftmost) {
   EXPECT_DOUBLE_EQ(b.y, 54.5);
 }
 
+// The tracker's one-pass segmentation must be exactly the per-range masks it replaced: the same
+// pixels, the same boxes, the same largest blobs. Random HSV noise with seeded blobs of several
+// colours, ranges that wrap around red, an empty range and one that holds everywhere.
+TEST(RangeBits, AreExactlyThePerRangeMasks) {
+  cv::RNG rng(7);
+  const std::vector<HsvRange> ranges = {red_range(),
+                                        blue_range(),
+                                        green_range(),
+                                        {175, 3, 0, 255, 0, 255},    // wraps, every S and V
+                                        {0, 179, 0, 255, 0, 255},    // holds everywhere
+                                        {90, 90, 255, 255, 255, 255},  // one exact colour
+                                        {20, 40, 60, 200, 30, 90},
+                                        {179, 0, 100, 255, 100, 255}};  // the two ends of H
+  for (int trial = 0; trial < 20; ++trial) {
+    cv::Mat bgr = table(160 + trial, 120 + 2 * trial);
+    if (trial % 2) rng.fill(bgr, cv::RNG::UNIFORM, 0, 256);  // every colour at random
+    for (int k = 0; k < 6; ++k)
+      disk(bgr, {rng.uniform(0, bgr.cols), rng.uniform(0, bgr.rows)}, rng.uniform(1, 20),
+           k % 3 == 0 ? kRed : k % 3 == 1 ? kBlue : kGreen);
+    const cv::Mat hsv = hsv_image(bgr);
+    const RangeBits bits = hsv_range_bits(hsv, ranges);
+    ASSERT_EQ(bits.boxes.size(), ranges.size());
+    for (size_t f = 0; f < ranges.size(); ++f) {
+      const cv::Mat mask = hsv_mask(hsv, ranges[f]);
+      cv::Mat from_bits;
+      cv::bitwise_and(bits.bits, cv::Scalar(double(1u << f)), from_bits);
+      EXPECT_EQ(cv::countNonZero((mask != 0) != (from_bits != 0)), 0) << "trial " << trial << " range " << f;
+      EXPECT_EQ(bits.boxes[f], cv::boundingRect(mask)) << "trial " << trial << " range " << f;
+      for (int min_area : {1, 20}) {
+        const Blob a = largest_blob(mask, min_area), b = largest_blob(bits, int(f), min_area);
+        EXPECT_EQ(a.found, b.found);
+        EXPECT_EQ(a.area, b.area);
+        EXPECT_EQ(a.box, b.box);
+        EXPECT_EQ(a.x, b.x);  // bit for bit
+        EXPECT_EQ(a.y, b.y);
+      }
+    }
+  }
+}
+
+TEST(RangeBits, RejectMoreThanEightRangesAndANonHsvImage) {
+  const cv::Mat hsv = hsv_image(table(8, 8));
+  EXPECT_THROW(hsv_range_bits(hsv, std::vector<HsvRange>(9)), std::invalid_argument);
+  EXPECT_THROW(hsv_range_bits(cv::Mat(8, 8, CV_8UC1, cv::Scalar(0)), {red_range()}), std::invalid_argument);
+  EXPECT_THROW(largest_blob(hsv_range_bits(hsv, {red_range()}), 1), std::invalid_argument);
+}
+
+// More features than one pass holds (8): the ninth is found as the first.
+TEST(ColorBlobTracker, TracksMoreThanEightFeatures) {
+  BlobTrackerOptions o;
+  for (int i = 0; i < 9; ++i) o.features.push_back({"f" + std::to_string(i), i == 8 ? red_range() : blue_range(), 0.0});
+  ColorBlobTracker tracker(o);
+  cv::Mat img = table();
+  disk(img, {100, 200}, 10, kRed);
+  disk(img, {400, 300}, 10, kBlue);
+  const auto& obs = tracker.update(img);
+  ASSERT_EQ(obs.size(), 9u);
+  EXPECT_DOUBLE_EQ(obs[8].x, 100.0);
+  EXPECT_DOUBLE_EQ(obs[0].x, 400.0);
+  EXPECT_DOUBLE_EQ(obs[7].y, 300.0);
+}
+
 TEST(ColorBlobTracker, CentroidsFollowKnownPathsWithinAPixel) {
   ColorBlobTracker tracker(two_features());
   for (int t = 0; t < 20; ++t) {
