@@ -6,6 +6,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <opencv2/core/utility.hpp>
@@ -13,6 +15,7 @@
 #include "engine/graph_runner.h"
 #include "engine/record_log_scan.h"
 #include "engine/registry.h"
+#include "engine/run_profile.h"
 #include "engine/suggest.h"
 #include "engine/version.h"
 #include "sim/render/frame_pool.h"
@@ -61,6 +64,7 @@ void Commands::add_to(CLI::App& app) {
   run_cmd->add_option("--record-streams", record_streams, "streams to record (default: all that can be)")
       ->delimiter(',');
   run_cmd->add_flag("--quiet", quiet, "no progress on stderr");
+  run_cmd->add_flag("--profile", profile, "at the end, where the time went: wall and CPU seconds per node (stderr)");
   run_cmd->add_flag("--allow-divergence", allow_divergence,
                     "with --hal replay:LOG: motion commands that differ from the recording (or a log without "
                     "them) are a warning, not an error");
@@ -89,6 +93,7 @@ void Commands::add_to(CLI::App& app) {
   replay_cmd->add_option("--out", out, "output folder (default runs/<graph>-<time>/)");
   replay_cmd->add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 256));
   replay_cmd->add_flag("--quiet", quiet, "no progress on stderr");
+  replay_cmd->add_flag("--profile", profile, "at the end, where the time went: wall and CPU seconds per node (stderr)");
   replay_cmd->add_flag("--allow-divergence", allow_divergence,
                        "motion commands that differ from the recording (or a log without them) are a warning, not "
                        "an error: the graph runs on the recorded streams");
@@ -117,6 +122,11 @@ void Commands::add_to(CLI::App& app) {
   info_cmd->add_flag("--json", json, "machine-readable summary");
   info_cmd->callback([this] { log_info(); });
   log_cmd->require_subcommand(1);
+
+  auto* profile_cmd =
+      app.add_subcommand("profile", "where a finished run's time went: wall and CPU seconds per node");
+  profile_cmd->add_option("run", run_path, "run folder (the --out of grounded run) or its results.json")->required();
+  profile_cmd->callback([this] { show_profile(); });
 }
 
 bool Commands::load_plugins() {
@@ -189,9 +199,27 @@ void Commands::run(bool replay) {
     return;
   }
   std::cout << (outcome.output_dir / "results.json").string() << "\n";
+  if (profile) std::cerr << format_profile(outcome.results_json);
   if (outcome.results_json.value("interrupted", false)) {
     std::cerr << "interrupted: the sources were stopped early; results.json holds what was processed until then\n";
     exit_code = 130;
+  }
+}
+
+void Commands::show_profile() {
+  std::filesystem::path path = run_path;
+  if (std::filesystem::is_directory(path)) path /= "results.json";
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << path.string() << ": error: cannot read it (a run folder or its results.json)\n";
+    exit_code = 2;
+    return;
+  }
+  try {
+    std::cout << format_profile(nlohmann::json::parse(in));
+  } catch (const std::exception& e) {  // not JSON, or not a run's results
+    std::cerr << path.string() << ": error: " << e.what() << "\n";
+    exit_code = 2;
   }
 }
 

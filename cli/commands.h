@@ -35,12 +35,15 @@ struct Commands {
   bool json = false;
   bool quiet = false;
   bool allow_divergence = false;  // replay: a command divergence is a warning
+  bool profile = false;           // run/replay: print the run's profile at the end
+  std::string run_path;           // profile: a run folder or its results.json
 
   void run(bool replay);
   void validate();
   void nodes();
   void dot();
   void log_info();
+  void show_profile();
   bool load_plugins();
 };
 

@@ -2,6 +2,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <thread>
+
+#include "engine/cpu_time.h"
 
 #include "engine/runtime.h"
 
@@ -129,7 +132,7 @@ std::filesystem::path Context::output_path(const std::string& path) const {
 }
 
 std::filesystem::path Context::input_path(const std::string& path) const {
-  return ParamCheckEnv{rt_->shared->graph_dir}.input_path(path);
+  return ParamCheckEnv{rt_->shared->graph_dir, {}}.input_path(path);
 }
 
 const nlohmann::json& Context::hal() const { return rt_->shared->graph->spec.hal; }
@@ -140,7 +143,15 @@ uint64_t Context::seed() const { return rt_->seed; }
 void Context::parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_t)>& body) const {
   if (grain == 0) grain = 1;
   const size_t chunks = (n + grain - 1) / grain;
-  rt_->shared->pool->run(chunks, [&](size_t c) { body(c * grain, std::min(n, (c + 1) * grain)); });
+  // The profile's CPU time: a chunk run on another thread is counted to this node's task (one
+  // run on the calling thread is in that thread's own CPU time already).
+  const std::thread::id caller = std::this_thread::get_id();
+  rt_->shared->pool->run(chunks, [&](size_t c) {
+    if (std::this_thread::get_id() == caller) return body(c * grain, std::min(n, (c + 1) * grain));
+    const double start = thread_cpu_seconds();
+    body(c * grain, std::min(n, (c + 1) * grain));
+    rt_->helper_cpu.ns += static_cast<long long>(1e9 * (thread_cpu_seconds() - start));
+  });
 }
 
 int Context::threads() const { return rt_->shared->pool->threads(); }

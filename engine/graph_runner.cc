@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 
+#include "engine/cpu_time.h"
 #include "engine/record_log.h"
 #include "engine/replay_check.h"
 #include "engine/replay_source.h"
@@ -186,6 +187,7 @@ Status write_results(const fs::path& dir, const json& results) {
 RunOutcome run_graph_file(const RunRequest& request) {
   RunOutcome outcome;
   const auto started = std::chrono::steady_clock::now();
+  const ProcessCpu cpu_at_start = process_cpu();  // the run's CPU, not the program's start-up
   const std::string started_text = utc_now("%Y-%m-%dT%H:%M:%SZ");
 
   LoadOptions load = request.load;
@@ -269,7 +271,11 @@ RunOutcome run_graph_file(const RunRequest& request) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   json timing = json::object();
   for (size_t i = 0; i < report.node_stats.size(); ++i)
-    timing[graph.nodes[i].spec.id] = {{"calls", report.node_stats[i].calls}, {"seconds", report.node_stats[i].seconds}};
+    timing[graph.nodes[i].spec.id] = {{"calls", report.node_stats[i].calls},
+                                      {"seconds", report.node_stats[i].seconds},
+                                      {"cpu_seconds", report.node_stats[i].cpu_seconds}};
+  const ProcessCpu cpu_at_end = process_cpu();
+  const ProcessCpu cpu{cpu_at_end.self_s - cpu_at_start.self_s, cpu_at_end.children_s - cpu_at_start.children_s};
   json provenance{{"graph_file", graph.spec.file},
                   {"graph_text", graph.spec.text},
                   {"params", graph.spec.params},
@@ -283,7 +289,8 @@ RunOutcome run_graph_file(const RunRequest& request) {
                   {"sim_s", report.simulated_s},
                   {"threads", request.threads},
                   {"command_line", request.command_line},
-                  {"node_time", timing}};
+                  {"node_time", timing},
+                  {"cpu_s", {{"graph_process", cpu.self_s}, {"workers", cpu.children_s}}}};
   if (request.replay_path) {
     provenance["replayed_from"] = *request.replay_path;
     provenance["replay_commands"] = replay_checks;

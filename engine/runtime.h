@@ -1,6 +1,7 @@
 // Internal: the scheduler's per-node state behind a Context. Not installed.
 #pragma once
 
+#include <atomic>
 #include <deque>
 #include <optional>
 #include <random>
@@ -42,6 +43,13 @@ struct NodeRuntime {
   std::optional<Error> error;  // a contract violation seen inside the task
   int idle_source_steps = 0;
   double simulated_s = 0;  // what the node simulated (Context::add_simulated_seconds)
+  // CPU nanoseconds that the node's parallel_for chunks used on threads other than the one
+  // running its task; the scheduler adds them to the task's own CPU time and resets them.
+  struct HelperCpu {  // an atomic the vector of runtimes can move while the run is built
+    std::atomic<long long> ns{0};
+    HelperCpu() = default;
+    HelperCpu(HelperCpu&& o) noexcept : ns(o.ns.load()) {}
+  } helper_cpu;
 };
 
 }  // namespace grounded::detail

@@ -5,6 +5,7 @@
 #include <exception>
 #include <filesystem>
 
+#include "engine/cpu_time.h"
 #include "engine/runtime.h"
 
 namespace grounded {
@@ -37,6 +38,7 @@ struct Task {
   Timestamp ts;
   Status status;
   double seconds = 0;
+  double cpu_seconds = 0;
 };
 
 class Run {
@@ -74,6 +76,8 @@ class Run {
       Task t(rt.index, TaskKind::Source);
       rt.phase = NodeRuntime::Phase::Open;
       GROUNDED_RETURN_IF_ERROR(guarded(rt, t, [&](Context& ctx) { return rt.node->open(ctx); }, "open"));
+      report_.node_stats[size_t(rt.index)].seconds += t.seconds;  // its time, not a call
+      report_.node_stats[size_t(rt.index)].cpu_seconds += t.cpu_seconds;
     }
     while (true) {
       std::vector<Task> tasks = plan_round();
@@ -201,6 +205,7 @@ class Run {
   Status guarded(NodeRuntime& rt, Task& t, F&& call, const char* what) {
     Context ctx(&rt);
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_seconds();
     Status s;
     try {
       s = call(ctx);
@@ -210,6 +215,7 @@ class Run {
       s = node_error(ctx, std::string(what) + " failed with an unknown exception");
     }
     t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    t.cpu_seconds = thread_cpu_seconds() - cpu_start + 1e-9 * double(rt.helper_cpu.ns.exchange(0));
     if (s && rt.error) s = *rt.error;
     if (!s && s.error().message().find("node '") != 0)
       s = node_error(ctx, s.error().message());
@@ -241,6 +247,7 @@ class Run {
     NodeRuntime& rt = nodes_[t.node];
     report_.node_stats[t.node].calls++;
     report_.node_stats[t.node].seconds += t.seconds;
+    report_.node_stats[t.node].cpu_seconds += t.cpu_seconds;
     if (!t.status) return t.status;
     bool emitted = false;
     for (size_t port = 0; port < rt.pending.size(); ++port) {

@@ -49,7 +49,9 @@ struct RunOptions {
 
 struct NodeStats {
   uint64_t calls = 0;
-  double seconds = 0;  // wall time inside open/process/close (not deterministic)
+  double seconds = 0;      // wall time inside open/process/close (not deterministic)
+  double cpu_seconds = 0;  // CPU time of those calls: the calling thread's, and its parallel_for
+                           // chunks' on other threads (engine/cpu_time.h; not deterministic)
 };
 
 struct RunReport {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/bytes.h"
+#include "engine/cpu_time.h"
 #include "engine/registry.h"
 #include "nodes/data/table.h"
 
@@ -266,6 +267,32 @@ class Vocabulary : public Node {
   }
 };
 GROUNDED_REGISTER_NODE(Vocabulary);
+
+// Burns CPU for the profile's tests: each packet spins `ms` of its thread's CPU time, on the
+// task's thread and in `chunks` parallel_for chunks of `ms` each.
+class Burn : public Node {
+ public:
+  static Contract contract() {
+    return Contract("test.Burn", "spends known CPU time per packet")
+        .input("in", "Int64", "values")
+        .param_int("ms", 20, "CPU milliseconds per spin", 0, 1e4)
+        .param_int("chunks", 0, "parallel_for chunks that spin as well", 0, 64);
+  }
+  Status process(Context& ctx) override {
+    const double ms = double(ctx.param<int64_t>("ms"));
+    spin(ms);
+    ctx.parallel_for(size_t(ctx.param<int64_t>("chunks")), 1, [&](size_t, size_t) { spin(ms); });
+    return {};
+  }
+
+ private:
+  static void spin(double ms) {
+    const double until = thread_cpu_seconds() + ms / 1000;
+    volatile double x = 0;
+    while (thread_cpu_seconds() < until) x = x + 1;
+  }
+};
+GROUNDED_REGISTER_NODE(Burn);
 
 }  // namespace
 }  // namespace grounded::testing

@@ -4,3 +4,8 @@ add_test(NAME ReproducingTables.RewritesOnlyTheTablesItHasRunsFor
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reproducing_tables_test.py
                  ${PROJECT_SOURCE_DIR}/scripts/reproducing-tables)
 set_tests_properties(ReproducingTables.RewritesOnlyTheTablesItHasRunsFor PROPERTIES LABELS unit)
+# `grounded run --profile` and `grounded profile RUN`.
+add_test(NAME GroundedProfile.PrintsTheRunsTimePerNode
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_profile_test.sh $<TARGET_FILE:grounded>
+                 ${PROJECT_SOURCE_DIR}/graphs/examples/occurrence_csv.yaml ${PROJECT_BINARY_DIR}/test-tmp/grounded-profile)
+set_tests_properties(GroundedProfile.PrintsTheRunsTimePerNode PROPERTIES LABELS unit)
