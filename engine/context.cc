@@ -5,7 +5,6 @@
 #include <thread>
 
 #include "engine/cpu_time.h"
-
 #include "engine/runtime.h"
 
 namespace grounded {

@@ -13,9 +13,9 @@ namespace {
 using nlohmann::json;
 
 std::string printf_string(const char* format, auto... args) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, format, args...);
-  return buffer;
+  std::string out(std::size_t(std::max(0, std::snprintf(nullptr, 0, format, args...))), '\0');
+  std::snprintf(out.data(), out.size() + 1, format, args...);  // writes the terminator into size()
+  return out;
 }
 
 double number(const json& j, const char* key, double fallback = -1.0) {

@@ -187,10 +187,26 @@ Protocol load_protocol(const std::string& path) {
     else if (s == "ch5") p.drop_points.kind = DropPointSpec::Kind::Ch5;
     else if (s == "ch6") p.drop_points.kind = DropPointSpec::Kind::Ch6;
     else fail(path, kind, "drop_points", "expected ch4, ch5 or ch6, got '" + s + "'");
+    const bool uniform = p.drop_points.kind != DropPointSpec::Kind::Ch5;
+    if (n.IsMap())
+      for (const auto& kv : n) {
+        const std::string key = kv.first.Scalar();
+        if (key != "kind" && key != "sd_per_width" && key != "width")
+          fail(path, kv.first, "drop_points." + key, "unknown key (kind, sd_per_width for ch5, width for ch4 and ch6)");
+        if (key == "sd_per_width" && uniform)
+          fail(path, kv.first, "drop_points.sd_per_width", "only for kind ch5 (a Gaussian); " + s + " is a uniform square: width");
+        if (key == "width" && !uniform)
+          fail(path, kv.first, "drop_points.width", "only for kinds ch4 and ch6 (a uniform square); ch5 is a Gaussian: sd_per_width");
+      }
     if (n.IsMap() && n["sd_per_width"]) {
       p.drop_points.sd_per_width = scalar<double>(path, n["sd_per_width"], "drop_points.sd_per_width", "a number");
       if (!(p.drop_points.sd_per_width >= 0) || !std::isfinite(p.drop_points.sd_per_width))
         fail(path, n["sd_per_width"], "drop_points.sd_per_width", "must be a finite number >= 0");
+    }
+    if (n.IsMap() && n["width"]) {
+      p.drop_points.width_m = scalar<double>(path, n["width"], "drop_points.width", "a number (metres)");
+      if (!(p.drop_points.width_m > 0) || !std::isfinite(p.drop_points.width_m) || p.drop_points.width_m > 2.0)
+        fail(path, n["width"], "drop_points.width", "must be a side in metres, > 0 and at most 2");
     }
   }
   if (const auto n = root["grasp_assist"]) p.grasp_assist = scalar<bool>(path, n, "grasp_assist", "true or false");
@@ -318,9 +334,13 @@ double upper_width(const sim::ObjectSpec& s) { return s.pose == sim::Pose::Uprig
 
 DropPointDistribution drop_points(const DropPointSpec& d, const sim::ObjectSpec& s) {
   switch (d.kind) {
-    case DropPointSpec::Kind::Ch4: return DropPointDistribution::ch4();
+    case DropPointSpec::Kind::Ch4:
+    case DropPointSpec::Kind::Ch6: {
+      DropPointDistribution u = d.kind == DropPointSpec::Kind::Ch4 ? DropPointDistribution::ch4() : DropPointDistribution::ch6();
+      if (d.width_m > 0) u.half_extent_m = d.width_m / 2;
+      return u;
+    }
     case DropPointSpec::Kind::Ch5: return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
-    case DropPointSpec::Kind::Ch6: return DropPointDistribution::ch6();
   }
   return DropPointDistribution::ch5(upper_width(s), d.sd_per_width);
 }

@@ -41,6 +41,9 @@ struct ColourRange {
 struct DropPointSpec {
   enum class Kind { Ch4, Ch5, Ch6 } kind = Kind::Ch5;
   double sd_per_width = 0.25;  // ch5 only
+  // ch4 and ch6 only: the side of the uniform square, metres, instead of the thesis's (0.40 and
+  // 0.10): for asking how the drop area decides a chapter's result. 0 = the thesis's.
+  double width_m = 0.0;
 };
 
 enum class TrialOrder { RoundRobin, ObjectByObject };

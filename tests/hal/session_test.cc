@@ -64,6 +64,25 @@ TEST(Protocol, ErrorsNameTheLineAndTheField) {
             std::string::npos);
 }
 
+TEST(Protocol, DropSquareWidthForTheUniformKinds) {
+  const std::string head = "protocol: p\nobjects: ch4\nsequence: [look]\n";
+  const Protocol p = load_protocol(write_protocol("square", head + "drop_points: {kind: ch4, width: 0.3}\n"));
+  EXPECT_EQ(p.drop_points.kind, DropPointSpec::Kind::Ch4);
+  EXPECT_DOUBLE_EQ(p.drop_points.width_m, 0.3);
+  const auto object = sim::load_shipped_object_set("ch4").front().spec;
+  EXPECT_DOUBLE_EQ(drop_points(p.drop_points, object).half_extent_m, 0.15);
+  EXPECT_DOUBLE_EQ(drop_points(load_shipped_protocol("ch4").drop_points, object).half_extent_m, 0.20) << "the thesis's 40 cm";
+  EXPECT_DOUBLE_EQ(drop_points(load_shipped_protocol("ch6").drop_points, object).half_extent_m, 0.05) << "and 10 cm";
+  const std::pair<const char*, const char*> bad[] = {
+      {"drop_points: {kind: ch5, width: 0.3}\n", ":4: drop_points.width: only for kinds ch4 and ch6"},
+      {"drop_points: {kind: ch4, sd_per_width: 0.3}\n", ":4: drop_points.sd_per_width: only for kind ch5"},
+      {"drop_points: {kind: ch4, widht: 0.3}\n", ":4: drop_points.widht: unknown key"},
+      {"drop_points: {kind: ch6, width: 0}\n", ":4: drop_points.width: must be a side in metres"},
+      {"drop_points: {kind: ch6, width: wide}\n", ":4: drop_points.width: expected a number (metres), got 'wide'"},
+  };
+  for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
+}
+
 TEST(Protocol, ZCamMountIsCheckedWithTheLineAndTheField) {
   const std::string head = "protocol: p\nobjects: ch5\nsequence: [look]\n";
   const Protocol p = load_protocol(write_protocol("mount", head + "zcam: {eye: [1.0, -0.1, 1.1], look_at: [0.55, -0.1, 0]}\n"));
