@@ -1,7 +1,7 @@
-// Helpers for the node-adapter tests of audio/, sequence/, movement/ and
-// learn/: run a graph written from a YAML snippet, write small input files,
-// and a test source (test.sig.Emit) that emits Matrix and Track packets
-// given inline, one per timestamp, with their interaction metadata.
+// Helpers for the node-adapter tests of audio/, sequence/, movement/, learn/
+// and io/: run a graph written from a YAML snippet, write small input files,
+// and a test source (test.sig.Emit) that emits Matrix, Track, Labels and
+// Image packets given inline, one per timestamp, with their interaction metadata.
 // Include from exactly one file per test executable (it registers a node).
 #pragma once
 
@@ -15,6 +15,9 @@
 
 #include "engine/graph_runner.h"
 #include "engine/registry.h"
+#include <opencv2/imgproc.hpp>
+
+#include "nodes/data/image.h"
 #include "nodes/data/signals.h"
 #include "nodes/data/table.h"
 
@@ -84,14 +87,20 @@ inline std::string wav_bytes(const std::vector<int16_t>& samples, int rate, int 
 //   {object: NAME, trial: N, columns: [names], matrix: [[...]]}         -> Matrix with column names
 //   {object: NAME, trial: N, track: {feature: [[x, y], ...], ...}}      -> Track (features sorted by name)
 //   {object: NAME, trial: N, labels: [ints], items: [names]}            -> Labels
-// on output `matrix`, `track` or `labels`, at timestamps 0, 1, 2, ...
+//   {object: NAME, trial: N, image: {rect: [x, y, w, h], bgr: [b, g, r]}} -> Image 64x48 (a grey table, the
+//                                                                        rectangle filled) and a 32x24 DepthImage of 1 m
+//   {object: NAME, trial: N, image: {}}                                 -> the same, the table alone
+// on output `matrix`, `track`, `labels` or `image` and `depth`, at timestamps 0, 1, 2, ...; each
+// may also give `block` and `behaviour` for its metadata.
 class EmitNode : public Node {
  public:
   static Contract contract() {
-    return Contract("test.sig.Emit", "test source: inline Matrix / Track / Labels packets")
+    return Contract("test.sig.Emit", "test source: inline Matrix / Track / Labels / Image packets")
         .output("matrix", "Matrix", "")
         .output("track", "Track", "")
         .output("labels", "Labels", "")
+        .output("image", "Image", "")
+        .output("depth", "DepthImage", "")
         .param_any("packets", std::nullopt, "");
   }
   Status process(Context& ctx) override {
@@ -104,6 +113,8 @@ class EmitNode : public Node {
     auto meta = std::make_shared<Metadata>();
     meta->object = j.value("object", "");
     meta->trial = j.value("trial", int64_t(-1));
+    meta->block = j.value("block", "");
+    meta->behaviour = j.value("behaviour", "");
     const Timestamp ts = Timestamp(next_++);
     if (j.contains("matrix")) {
       data::Table t;
@@ -118,6 +129,15 @@ class EmitNode : public Node {
         t.positions.push_back(matrix(feature.value()));
       }
       ctx.emit_at("track", std::move(t), ts, meta);
+    } else if (j.contains("image")) {
+      cv::Mat img(48, 64, CV_8UC3, cv::Scalar(128, 128, 128));
+      if (const auto& spec = j["image"]; spec.contains("rect")) {
+        const auto r = spec["rect"].get<std::vector<int>>();
+        const auto c = spec["bgr"].get<std::vector<int>>();
+        cv::rectangle(img, cv::Rect(r[0], r[1], r[2], r[3]), cv::Scalar(c[0], c[1], c[2]), cv::FILLED);
+      }
+      ctx.emit_at("image", data::Image{img}, ts, meta);
+      ctx.emit_at("depth", data::DepthImage{cv::Mat(24, 32, CV_32FC1, cv::Scalar(1.0f))}, ts, meta);
     } else {
       data::Labels l{j.value("items", std::vector<std::string>{}), j["labels"].get<std::vector<int>>()};
       ctx.emit_at("labels", std::move(l), ts, meta);

@@ -9,68 +9,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "engine/graph_runner.h"
-#include "engine/registry.h"
 #include "nodes/data/image.h"
-#include "nodes/data/table.h"
+#include "tests/nodes/signals_graph_util.h"
 
 namespace grounded::io {
 namespace {
-
-// io_test.Emit: param `packets`, a list of
-//   {object, trial, block, matrix: [[...]], columns: [...]}        -> Matrix on `matrix`
-//   {object, trial, rect: [x, y, w, h], bgr: [b, g, r]}            -> Image 64x48 (grey table, the
-//                                                                     rectangle filled) on `image`,
-//                                                                     and a 32x24 1 m DepthImage on `depth`
-// at timestamps 0, 1, 2, ...
-class EmitNode : public Node {
- public:
-  static Contract contract() {
-    return Contract("io_test.Emit", "test source: Matrix or Image packets with metadata")
-        .output("matrix", "Matrix", "")
-        .output("image", "Image", "")
-        .output("depth", "DepthImage", "")
-        .param_any("packets", std::nullopt, "");
-  }
-  Status process(Context& ctx) override {
-    const auto& all = ctx.param_json("packets");
-    if (next_ >= all.size()) {
-      ctx.stop();
-      return {};
-    }
-    const auto& j = all[next_];
-    auto meta = std::make_shared<Metadata>();
-    meta->object = j.value("object", "");
-    meta->trial = j.value("trial", int64_t(-1));
-    meta->block = j.value("block", "");
-    meta->behaviour = j.value("behaviour", "");
-    const Timestamp ts = Timestamp(next_++);
-    if (j.contains("matrix")) {
-      data::Table t;
-      const auto& rows = j["matrix"];
-      t.values.resize(Eigen::Index(rows.size()), rows.empty() ? 0 : Eigen::Index(rows[0].size()));
-      for (size_t r = 0; r < rows.size(); ++r)
-        for (size_t c = 0; c < rows[r].size(); ++c) t.values(Eigen::Index(r), Eigen::Index(c)) = rows[r][c];
-      if (j.contains("columns")) t.columns = j["columns"].get<std::vector<std::string>>();
-      ctx.emit_at("matrix", std::move(t), ts, meta);
-    } else {
-      cv::Mat img(48, 64, CV_8UC3, cv::Scalar(128, 128, 128));
-      if (j.contains("rect")) {
-        const auto r = j["rect"].get<std::vector<int>>();
-        const auto c = j["bgr"].get<std::vector<int>>();
-        cv::rectangle(img, cv::Rect(r[0], r[1], r[2], r[3]), cv::Scalar(c[0], c[1], c[2]), cv::FILLED);
-      }
-      ctx.emit_at("image", data::Image{img}, ts, meta);
-      ctx.emit_at("depth", data::DepthImage{cv::Mat(24, 32, CV_32FC1, cv::Scalar(1.0f))}, ts, meta);
-    }
-    if (next_ == all.size()) ctx.stop();
-    return {};
-  }
-
- private:
-  size_t next_ = 0;
-};
-GROUNDED_REGISTER_NODE(EmitNode);
 
 struct Run {
   std::filesystem::path out;
@@ -81,27 +24,18 @@ struct Run {
 };
 
 Run run(const std::string& name, const std::string& yaml) {
-  const auto dir = std::filesystem::path(GROUNDED_BINARY_DIR) / "test-tmp" / ("io-writers-" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "graph.yaml") << yaml;
-  RunRequest req;
-  req.graph_path = (dir / "graph.yaml").string();
-  req.output_dir = dir / "out";
-  return {req.output_dir, run_graph_file(req)};
+  const auto dir = sigtest::temp_dir("io-writers-" + name);
+  return {dir / "out", sigtest::run(dir, yaml)};
 }
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using sigtest::read_text;
 
 TEST(AppendCsv, WritesEveryPacketsRowsWithTheirInteraction) {
   const auto r = run("append", R"(
 graph: append
 nodes:
   - id: src
-    type: io_test.Emit
+    type: test.sig.Emit
     params:
       packets:
         - {object: cup, trial: 0, block: ball, columns: [edges], matrix: [[0], [1], [3]]}
@@ -130,7 +64,7 @@ TEST(AppendCsv, UnnamedColumnsAreNumbered) {
   const auto r = run("append-unnamed", R"(
 graph: append_unnamed
 nodes:
-  - {id: src, type: io_test.Emit, params: {packets: [{object: a, trial: 1, matrix: [[1, 2]]}]}, outputs: {matrix: m}}
+  - {id: src, type: test.sig.Emit, params: {packets: [{object: a, trial: 1, matrix: [[1, 2]]}]}, outputs: {matrix: m}}
   - {id: write, type: io.AppendCsv, params: {path: t.csv}, inputs: {in: m}}
 )");
   ASSERT_TRUE(r.outcome.ok()) << r.error();
@@ -142,7 +76,7 @@ TEST(AppendCsv, ADifferentColumnCountIsAnErrorNamingThePacket) {
 graph: append_ragged
 nodes:
   - id: src
-    type: io_test.Emit
+    type: test.sig.Emit
     params: {packets: [{object: a, trial: 0, matrix: [[1]]}, {object: b, trial: 3, matrix: [[1, 2]]}]}
     outputs: {matrix: m}
   - {id: write, type: io.AppendCsv, params: {path: t.csv}, inputs: {in: m}}
@@ -173,12 +107,12 @@ TEST(WriteImage, OncePerObjectKeepsTheFirstFrameOfEachObject) {
 graph: image_once
 nodes:
   - id: src
-    type: io_test.Emit
+    type: test.sig.Emit
     params:
       packets:
-        - {object: cup, trial: 0, rect: [1, 2, 10, 5], bgr: [0, 0, 255]}
-        - {object: cup, trial: 1, rect: [30, 20, 10, 5], bgr: [0, 255, 0]}
-        - {object: cup/flipped, trial: 0, rect: [5, 5, 20, 20], bgr: [255, 0, 0]}
+        - {object: cup, trial: 0, image: {rect: [1, 2, 10, 5], bgr: [0, 0, 255]}}
+        - {object: cup, trial: 1, image: {rect: [30, 20, 10, 5], bgr: [0, 255, 0]}}
+        - {object: cup/flipped, trial: 0, image: {rect: [5, 5, 20, 20], bgr: [255, 0, 0]}}
     outputs: {image: img}
   - {id: thumbs, type: io.WriteImage, params: {path: "thumbs/{object}.png", once_per: object}, inputs: {in: img}}
 )");
@@ -194,11 +128,11 @@ TEST(WriteImage, PatternFieldsNameEveryPacket) {
 graph: image_fields
 nodes:
   - id: src
-    type: io_test.Emit
+    type: test.sig.Emit
     params:
       packets:
-        - {object: cup, trial: 0, behaviour: look, rect: [1, 2, 10, 5], bgr: [0, 0, 255]}
-        - {object: cup, trial: 1, behaviour: look, rect: [30, 20, 10, 5], bgr: [0, 255, 0]}
+        - {object: cup, trial: 0, behaviour: look, image: {rect: [1, 2, 10, 5], bgr: [0, 0, 255]}}
+        - {object: cup, trial: 1, behaviour: look, image: {rect: [30, 20, 10, 5], bgr: [0, 255, 0]}}
     outputs: {image: img}
   - {id: frames, type: io.WriteImage, params: {path: "{behaviour}/{object}_{trial}_{n}.png"}, inputs: {in: img}}
 )");
@@ -212,8 +146,8 @@ TEST(WriteImage, TwoPacketsOnOneFileAreAnError) {
 graph: image_clash
 nodes:
   - id: src
-    type: io_test.Emit
-    params: {packets: [{object: cup, trial: 0}, {object: cup, trial: 1}]}
+    type: test.sig.Emit
+    params: {packets: [{object: cup, trial: 0, image: {}}, {object: cup, trial: 1, image: {}}]}
     outputs: {image: img}
   - {id: frames, type: io.WriteImage, params: {path: "{object}.png"}, inputs: {in: img}}
 )");
@@ -225,7 +159,7 @@ TEST(WriteImage, PathMustBePng) {
   const auto r = run("image-ext", R"(
 graph: image_ext
 nodes:
-  - {id: src, type: io_test.Emit, params: {packets: [{object: cup}]}, outputs: {image: img}}
+  - {id: src, type: test.sig.Emit, params: {packets: [{object: cup, image: {}}]}, outputs: {image: img}}
   - {id: frames, type: io.WriteImage, params: {path: "{object}.jpg"}, inputs: {in: img}}
 )");
   ASSERT_FALSE(r.outcome.diagnostics.ok()) << "validation should find it: " << r.error();
@@ -238,12 +172,12 @@ TEST(ObjectCropColourCrop, IsTheColourFrameUnderTheBoxWithAMargin) {
 graph: colour_crop
 nodes:
   - id: src
-    type: io_test.Emit
+    type: test.sig.Emit
     params:
       packets:
-        - {object: cup, trial: 0}
-        - {object: cup, trial: 0, rect: [20, 10, 10, 8], bgr: [30, 90, 200]}
-        - {object: cup, trial: 0, rect: [2, 2, 10, 8], bgr: [30, 90, 200]}
+        - {object: cup, trial: 0, image: {}}
+        - {object: cup, trial: 0, image: {rect: [20, 10, 10, 8], bgr: [30, 90, 200]}}
+        - {object: cup, trial: 0, image: {rect: [2, 2, 10, 8], bgr: [30, 90, 200]}}
     outputs: {image: img, depth: dep}
   - id: crop
     type: vision.ObjectCrop
@@ -263,8 +197,8 @@ TEST(ObjectCropColourCrop, TheMarginIsClippedAtTheFrameEdge) {
 graph: colour_crop_edge
 nodes:
   - id: src
-    type: io_test.Emit
-    params: {packets: [{object: cup, trial: 0}, {object: cup, trial: 0, rect: [1, 0, 10, 8], bgr: [30, 90, 200]}]}
+    type: test.sig.Emit
+    params: {packets: [{object: cup, trial: 0, image: {}}, {object: cup, trial: 0, image: {rect: [1, 0, 10, 8], bgr: [30, 90, 200]}}]}
     outputs: {image: img, depth: dep}
   - {id: crop, type: vision.ObjectCrop, params: {min_area: 10, margin: 3}, inputs: {image: img, depth: dep}, outputs: {colour_crop: thumb}}
   - {id: thumbs, type: io.WriteImage, params: {path: "{object}.png"}, inputs: {in: thumb}}
