@@ -64,7 +64,8 @@ void Commands::add_to(CLI::App& app) {
   run_cmd->add_option("--record-streams", record_streams, "streams to record (default: all that can be)")
       ->delimiter(',');
   run_cmd->add_flag("--quiet", quiet, "no progress on stderr");
-  run_cmd->add_flag("--profile", profile, "at the end, where the time went: wall and CPU seconds per node (stderr)");
+  run_cmd->add_flag("--profile", profile,
+                    "measure each node's CPU time too, and print where the time went at the end (stderr)");
   run_cmd->add_flag("--allow-divergence", allow_divergence,
                     "with --hal replay:LOG: motion commands that differ from the recording (or a log without "
                     "them) are a warning, not an error");
@@ -93,7 +94,8 @@ void Commands::add_to(CLI::App& app) {
   replay_cmd->add_option("--out", out, "output folder (default runs/<graph>-<time>/)");
   replay_cmd->add_option("--threads", threads, "worker threads")->check(CLI::Range(1, 256));
   replay_cmd->add_flag("--quiet", quiet, "no progress on stderr");
-  replay_cmd->add_flag("--profile", profile, "at the end, where the time went: wall and CPU seconds per node (stderr)");
+  replay_cmd->add_flag("--profile", profile,
+                    "measure each node's CPU time too, and print where the time went at the end (stderr)");
   replay_cmd->add_flag("--allow-divergence", allow_divergence,
                        "motion commands that differ from the recording (or a log without them) are a warning, not "
                        "an error: the graph runs on the recorded streams");
@@ -126,6 +128,8 @@ void Commands::add_to(CLI::App& app) {
   auto* profile_cmd =
       app.add_subcommand("profile", "where a finished run's time went: wall and CPU seconds per node");
   profile_cmd->add_option("run", run_path, "run folder (the --out of grounded run) or its results.json")->required();
+  profile_cmd->add_option("--min-seconds", profile_min_seconds, "nodes under this wall time are counted in one line")
+      ->check(CLI::NonNegativeNumber);
   profile_cmd->callback([this] { show_profile(); });
 }
 
@@ -168,6 +172,7 @@ void Commands::run(bool replay) {
   req.allow_divergence = allow_divergence;
   req.progress = !quiet && isatty(STDERR_FILENO) && !std::getenv("CI");
   req.command_line = command_line;
+  req.node_cpu = profile;
   req.interrupt = &g_interrupt;
   // The engine's threads (and the sessions' worker processes) are the run's parallelism; OpenCV's
   // own pool only adds threads that spin waiting for work between the nodes' small calls (a
@@ -216,7 +221,7 @@ void Commands::show_profile() {
     return;
   }
   try {
-    std::cout << format_profile(nlohmann::json::parse(in));
+    std::cout << format_profile(nlohmann::json::parse(in), profile_min_seconds);
   } catch (const std::exception& e) {  // not JSON, or not a run's results
     std::cerr << path.string() << ": error: " << e.what() << "\n";
     exit_code = 2;

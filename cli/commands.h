@@ -37,6 +37,7 @@ struct Commands {
   bool allow_divergence = false;  // replay: a command divergence is a warning
   bool profile = false;           // run/replay: print the run's profile at the end
   std::string run_path;           // profile: a run folder or its results.json
+  double profile_min_seconds = 0.05;
 
   void run(bool replay);
   void validate();

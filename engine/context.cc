@@ -131,7 +131,7 @@ std::filesystem::path Context::output_path(const std::string& path) const {
 }
 
 std::filesystem::path Context::input_path(const std::string& path) const {
-  return ParamCheckEnv{rt_->shared->graph_dir, {}}.input_path(path);
+  return grounded::input_path(rt_->shared->graph_dir, path);
 }
 
 const nlohmann::json& Context::hal() const { return rt_->shared->graph->spec.hal; }
@@ -146,7 +146,8 @@ void Context::parallel_for(size_t n, size_t grain, const std::function<void(size
   // run on the calling thread is in that thread's own CPU time already).
   const std::thread::id caller = std::this_thread::get_id();
   rt_->shared->pool->run(chunks, [&](size_t c) {
-    if (std::this_thread::get_id() == caller) return body(c * grain, std::min(n, (c + 1) * grain));
+    if (!rt_->shared->node_cpu || std::this_thread::get_id() == caller)
+      return body(c * grain, std::min(n, (c + 1) * grain));
     const double start = thread_cpu_seconds();
     body(c * grain, std::min(n, (c + 1) * grain));
     rt_->helper_cpu.ns += static_cast<long long>(1e9 * (thread_cpu_seconds() - start));

@@ -38,9 +38,13 @@ Contract& Contract::output(std::string name, std::string type, std::string doc) 
   return *this;
 }
 
-std::filesystem::path ParamCheckEnv::input_path(const std::string& path) const {
+std::filesystem::path input_path(const std::filesystem::path& graph_dir, const std::string& path) {
   const std::filesystem::path p(path);
   return p.is_absolute() ? p : graph_dir / p;
+}
+
+std::filesystem::path ParamCheckEnv::input_path(const std::string& path) const {
+  return grounded::input_path(graph_dir, path);
 }
 
 bool ParamCheckEnv::wired(const std::string& input) const {

@@ -44,6 +44,9 @@ struct ParamProblem {
   std::string param;   // the declared param at fault
   std::string reason;
 };
+// A path a user gave for a node to read: as given if absolute, else under the graph file's folder
+// (Context::input_path, ParamCheckEnv::input_path).
+std::filesystem::path input_path(const std::filesystem::path& graph_dir, const std::string& path);
 struct ParamCheckEnv {
   std::filesystem::path graph_dir;  // Context::input_path's base
   std::vector<std::string> wired_inputs;  // the node's inputs that a stream feeds

@@ -1,6 +1,7 @@
-// CPU time, for the run's profile (provenance.node_time, `grounded run --profile`): where a node's
-// wall time went on the CPU, and where it went waiting (a session waiting for its worker
-// processes, a node blocked on a file). Not deterministic, never part of a result.
+// CPU time, for the run's profile (provenance.cpu_s always; each node's cpu_seconds with
+// `grounded run --profile`): where a node's wall time went on the CPU, and where it went waiting
+// (a session waiting for its worker processes, a node blocked on a file). Not deterministic,
+// never part of a result. thread_cpu_seconds() is a system call (~1.9 us on the development VM).
 #pragma once
 
 namespace grounded {

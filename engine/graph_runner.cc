@@ -230,6 +230,7 @@ RunOutcome run_graph_file(const RunRequest& request) {
   options.threads = request.threads;
   options.output_dir = outcome.output_dir;
   options.progress = request.progress;
+  options.node_cpu = request.node_cpu;
   options.interrupt = request.interrupt;
 
   std::optional<LogWriter> writer;
@@ -270,10 +271,11 @@ RunOutcome run_graph_file(const RunRequest& request) {
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   json timing = json::object();
-  for (size_t i = 0; i < report.node_stats.size(); ++i)
-    timing[graph.nodes[i].spec.id] = {{"calls", report.node_stats[i].calls},
-                                      {"seconds", report.node_stats[i].seconds},
-                                      {"cpu_seconds", report.node_stats[i].cpu_seconds}};
+  for (size_t i = 0; i < report.node_stats.size(); ++i) {
+    json& t = timing[graph.nodes[i].spec.id];
+    t = {{"calls", report.node_stats[i].calls}, {"seconds", report.node_stats[i].seconds}};
+    if (request.node_cpu) t["cpu_seconds"] = report.node_stats[i].cpu_seconds;
+  }
   const ProcessCpu cpu_at_end = process_cpu();
   const ProcessCpu cpu{cpu_at_end.self_s - cpu_at_start.self_s, cpu_at_end.children_s - cpu_at_start.children_s};
   json provenance{{"graph_file", graph.spec.file},

@@ -39,6 +39,7 @@ struct RunRequest {
   // replay then runs on the recorded streams). Either way provenance.replay_commands says.
   bool allow_divergence = false;
   bool progress = false;
+  bool node_cpu = false;  // RunOptions::node_cpu (grounded run --profile)
   std::vector<std::string> command_line;  // for provenance
   const std::atomic<bool>* interrupt = nullptr;  // RunOptions::interrupt
 };

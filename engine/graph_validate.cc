@@ -261,7 +261,7 @@ class Validator {
                     w.where);
           continue;
         }
-        info.producer = {int(ni), port};
+        info.producer = {int(ni), port, nullptr};
         n.output_streams[port] = s;
       }
       for (const auto& w : expand_patterns(n)) {

@@ -71,6 +71,8 @@ std::string format_profile(const json& results, double min_seconds) {
     else out += printf_string(" %10s %8s\n", "-", "-");
   }
   if (small) out += printf_string("(%d more node(s) under %.2f s: %.2f s together)\n", small, min_seconds, small_s);
+  if (!rows.empty() && std::none_of(rows.begin(), rows.end(), [](const Row& r) { return r.cpu >= 0; }))
+    out += "CPU per node is measured by grounded run --profile.\n";
   if (rows.size() > 1)
     out += "Nodes run side by side on the run's threads, so their wall times can add up to more than the run's.\n";
   return out;

@@ -11,7 +11,7 @@
 namespace grounded {
 
 // The table of results.json `results` (its provenance: wall_s, sim_s, threads, node_time and, from
-// runs of this version on, cpu_s and each node's cpu_seconds). Nodes in order of wall time, the
+// runs of this version on, cpu_s, and each node's cpu_seconds where the run had --profile). Nodes in order of wall time, the
 // longest first; those under `min_seconds` are counted in one line. Throws std::invalid_argument
 // naming what is missing when the object has no provenance.node_time.
 std::string format_profile(const nlohmann::json& results, double min_seconds = 0.05);

@@ -19,6 +19,7 @@ struct RunShared {
   std::filesystem::path output_dir;
   std::filesystem::path graph_dir;
   bool progress = false;
+  bool node_cpu = false;  // RunOptions::node_cpu
 };
 
 struct NodeRuntime {

@@ -49,6 +49,7 @@ class Run {
     shared_.output_dir = o.output_dir;
     shared_.graph_dir = g.spec.dir();
     shared_.progress = o.progress;
+    shared_.node_cpu = o.node_cpu;
     streams_.resize(g.streams.size());
     report_.packets_per_stream.assign(g.streams.size(), 0);
     report_.node_stats.assign(g.nodes.size(), {});
@@ -205,7 +206,7 @@ class Run {
   Status guarded(NodeRuntime& rt, Task& t, F&& call, const char* what) {
     Context ctx(&rt);
     const auto start = std::chrono::steady_clock::now();
-    const double cpu_start = thread_cpu_seconds();
+    const double cpu_start = options_.node_cpu ? thread_cpu_seconds() : 0.0;
     Status s;
     try {
       s = call(ctx);
@@ -215,7 +216,8 @@ class Run {
       s = node_error(ctx, std::string(what) + " failed with an unknown exception");
     }
     t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    t.cpu_seconds = thread_cpu_seconds() - cpu_start + 1e-9 * double(rt.helper_cpu.ns.exchange(0));
+    if (options_.node_cpu)
+      t.cpu_seconds = thread_cpu_seconds() - cpu_start + 1e-9 * double(rt.helper_cpu.ns.exchange(0));
     if (s && rt.error) s = *rt.error;
     if (!s && s.error().message().find("node '") != 0)
       s = node_error(ctx, s.error().message());

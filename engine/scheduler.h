@@ -37,6 +37,10 @@ struct RunOptions {
   size_t queue_capacity = 16;
   std::filesystem::path output_dir = ".";  // exists; nodes write files under it
   bool progress = false;                   // notes on stderr
+  // Measure each node call's CPU time (NodeStats::cpu_seconds). Off by default: a thread's CPU
+  // clock is a system call (about 1.9 us a read on the development VM, against ~130 ns for a
+  // whole packet hop through the graph), two per call.
+  bool node_cpu = false;
   // Replaces the node with this id by another implementation with the same
   // outputs (replay sources).
   std::map<std::string, std::function<std::unique_ptr<Node>()>> node_overrides;
@@ -50,8 +54,8 @@ struct RunOptions {
 struct NodeStats {
   uint64_t calls = 0;
   double seconds = 0;      // wall time inside open/process/close (not deterministic)
-  double cpu_seconds = 0;  // CPU time of those calls: the calling thread's, and its parallel_for
-                           // chunks' on other threads (engine/cpu_time.h; not deterministic)
+  double cpu_seconds = 0;  // with RunOptions::node_cpu, CPU time of those calls: the calling thread's,
+                           // and its parallel_for chunks' on other threads (engine/cpu_time.h)
 };
 
 struct RunReport {

@@ -144,7 +144,7 @@ Expected<ReplayCheckResult> check_session(const ReplayCheckInput& in) {
   hal::RobotTranscript now;
   try {
     SessionSetup setup = session_setup(
-        node.params, [&](const std::string& f) { return ParamCheckEnv{in.graph_dir, {}}.input_path(f); }, in.node_seed);
+        node.params, [&](const std::string& f) { return input_path(in.graph_dir, f); }, in.node_seed);
     setup.options.transcript = &now;
     auto binding = hal::make_replay_binding(std::move(events), sensor_streams(in), &now);
     hal::SessionBinding* replay = binding.get();

@@ -87,8 +87,9 @@ inline std::vector<ParamProblem> check_session_params(const nlohmann::json& para
   const auto fields = hal::behaviour_param_names();
   hal::BehaviourParams ignored;
   for (const auto& a : params.at("behaviour_params").get<std::vector<std::string>>()) {
-    const std::string field = a.substr(0, a.find('='));
-    if (a.find('=') != std::string::npos && std::find(fields.begin(), fields.end(), field) == fields.end()) {
+    const auto eq = a.find('=');
+    const std::string field = a.substr(0, eq);
+    if (eq != std::string::npos && std::find(fields.begin(), fields.end(), field) == fields.end()) {
       const std::string near = did_you_mean(field, fields);
       out.push_back({"behaviour_params", "'" + a + "': unknown behaviour field '" + field + "'" +
                                              (near.empty() ? " (the fields: docs/hal.md)" : near)});

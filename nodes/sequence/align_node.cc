@@ -40,7 +40,7 @@ class AlignNode : public Node {
         // Without a model the grid must be given: found here, not at the end of a long run.
         .check_params([](const nlohmann::json& params, const ParamCheckEnv& env) {
           std::vector<ParamProblem> out;
-          const auto grid = params.at("grid");
+          const auto& grid = params.at("grid");
           const bool aligns = params.at("method") == "needleman_wunsch" && !env.wired("full");
           if (aligns && !env.wired("model") && grid.size() != 2)
             out.push_back({"grid", grid.empty() ? "needleman_wunsch needs the SOM grid: wire input 'model' or set "

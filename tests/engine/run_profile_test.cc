@@ -1,5 +1,5 @@
-// The run's profile: CPU time per node in provenance.node_time (the task's thread and its
-// parallel_for chunks elsewhere), the process CPU in provenance.cpu_s, and the table that
+// The run's profile: CPU time per node in provenance.node_time when asked for (the task's thread
+// and its parallel_for chunks elsewhere), the process CPU in provenance.cpu_s, and the table that
 // `grounded run --profile` and `grounded profile RUN` print. The CPU checks are lower bounds on
 // time that test.Burn spins until its own thread's clock has advanced, so load cannot fail them.
 #include "engine/run_profile.h"
@@ -14,7 +14,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-RunOutcome run_burn(const std::string& name, int threads, int chunks) {
+RunOutcome run_burn(const std::string& name, int threads, int chunks, bool node_cpu = true) {
   const auto dir = temp_dir(name);
   RunRequest req;
   req.graph_path = write_graph(dir, R"(graph: burn
@@ -24,6 +24,7 @@ nodes:
 )");
   req.output_dir = dir / "out";
   req.threads = threads;
+  req.node_cpu = node_cpu;
   return run_graph_file(req);
 }
 
@@ -36,6 +37,18 @@ TEST(RunProfile, NodeTimeHoldsEachNodesCpuSeconds) {
   EXPECT_GE(t["seconds"].get<double>(), 0.060);
   EXPECT_GE(out.results_json["provenance"]["cpu_s"]["graph_process"].get<double>(), 0.060);
   EXPECT_TRUE(out.results_json["provenance"]["cpu_s"]["workers"].is_number());
+}
+
+// Reading a thread's CPU clock is a system call, two per node call: only a profiled run pays it.
+// The process's CPU is recorded either way.
+TEST(RunProfile, NodeCpuOnlyWhenAsked) {
+  const RunOutcome out = run_burn("profile-off", 2, 4, false);
+  ASSERT_TRUE(out.ok()) << out.diagnostics.to_string() << (out.status ? "" : out.status.error().to_string());
+  const auto& p = out.results_json["provenance"];
+  EXPECT_FALSE(p["node_time"]["burn"].contains("cpu_seconds")) << p["node_time"].dump();
+  EXPECT_GE(p["node_time"]["burn"]["seconds"].get<double>(), 0.0);
+  EXPECT_GE(p["cpu_s"]["graph_process"].get<double>(), 0.300);
+  EXPECT_THAT(format_profile(out.results_json), HasSubstr("CPU per node is measured by grounded run --profile."));
 }
 
 TEST(RunProfile, ParallelChunksOnOtherThreadsCountToTheirNode) {
@@ -69,6 +82,8 @@ TEST(RunProfile, TableListsTheLongestNodesFirstWithTheirShareAndCpu) {
   EXPECT_LT(text.find("session "), text.find("track "));
   EXPECT_THAT(text, HasSubstr("(1 more node(s) under 0.05 s: 0.01 s together)"));
   EXPECT_EQ(text.find("tiny"), std::string::npos);
+  EXPECT_EQ(text.find("measured by"), std::string::npos);
+  EXPECT_THAT(format_profile(results, 0.0), HasSubstr("tiny             1        0.0    0.1%        0.0     100%"));
 }
 
 TEST(RunProfile, TableOfAnEarlierRunWithoutCpuTimes) {
@@ -77,6 +92,7 @@ TEST(RunProfile, TableOfAnEarlierRunWithoutCpuTimes) {
   const std::string text = format_profile(results);
   EXPECT_THAT(text, HasSubstr("a             2        1.0   25.0%          -        -"));
   EXPECT_EQ(text.find("CPU:"), std::string::npos);
+  EXPECT_THAT(text, HasSubstr("CPU per node is measured by grounded run --profile."));
 }
 
 TEST(RunProfile, NotAResultsFileIsAnError) {

@@ -138,9 +138,11 @@ class EmitNode : public Node {
       }
       ctx.emit_at("image", data::Image{img}, ts, meta);
       ctx.emit_at("depth", data::DepthImage{cv::Mat(24, 32, CV_32FC1, cv::Scalar(1.0f))}, ts, meta);
-    } else {
+    } else if (j.contains("labels")) {
       data::Labels l{j.value("items", std::vector<std::string>{}), j["labels"].get<std::vector<int>>()};
       ctx.emit_at("labels", std::move(l), ts, meta);
+    } else {
+      return node_error(ctx, "packets[" + std::to_string(next_ - 1) + "]: none of matrix, track, image, labels");
     }
     if (next_ == all.size()) ctx.stop();
     return {};
