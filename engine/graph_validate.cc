@@ -55,13 +55,12 @@ std::string check_scalar(ParamKind kind, const ParamSpec& spec, const json& v) {
       if (!v.is_string()) return "wrong type: expected a string, got " + describe(v);
       return {};
     case ParamKind::Enum: {
-      if (!v.is_string()) return "wrong type: expected one of the names below, got " + describe(v);
+      std::string list;
+      for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+      if (!v.is_string()) return "wrong type: expected one of " + list + ", got " + describe(v);
       const auto s = v.get<std::string>();
-      if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end()) {
-        std::string list;
-        for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+      if (std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
         return "'" + s + "' is not one of: " + list + did_you_mean(s, spec.choices);
-      }
       return {};
     }
     default: return {};
