@@ -83,7 +83,8 @@ nodes:
     outputs: {crop: novel_views}
   - id: visual_model
     type: learn.SparseCoding
-    params: {bases: 2}
+    # skip: an object whose every trial was skipped (its grasps failed) has a view but no category
+    params: {bases: 2, unlabelled: skip}
     inputs: {train: views, train_labels: categories, queries: novel_views}
     outputs: {labels: novel_predicted}
   - id: novel

@@ -87,7 +87,8 @@ nodes:
     type: learn.Knn
     # ties to the nearest: the unified categories are numbers without an order, and with three
     # neighbours in three categories the smallest number would win (nodes/learn/knn.h)
-    params: {k: 3, ties: nearest}
+    # skip: an object whose every trial was skipped (its grasps failed) has a view but no category
+    params: {k: 3, ties: nearest, unlabelled: skip}
     inputs: {train: views_pca, train_labels: unified.k, queries: novel_views_pca}
     outputs: {labels: novel_predicted}
   - id: novel

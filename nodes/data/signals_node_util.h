@@ -171,16 +171,28 @@ class LabelBuffer {
     return {};
   }
 
+  // Whether labels are matched to rows by item name (every label names its item).
+  bool named() const {
+    return !items_.empty() && std::all_of(items_.begin(), items_.end(), [](const auto& s) { return !s.empty(); });
+  }
+
+  // The label of a named row (its item's, or its object's for a view of a labelled object);
+  // nullopt when there is none. Only for named() labels.
+  std::optional<int> find(const std::string& name) const {
+    auto it = std::find(items_.begin(), items_.end(), name);
+    if (it == items_.end()) it = std::find(items_.begin(), items_.end(), object_of(name));
+    if (it == items_.end()) return std::nullopt;
+    return labels_[size_t(it - items_.begin())];
+  }
+
   // One label per name; throws std::invalid_argument naming the mismatch.
   std::vector<int> for_rows(const std::vector<std::string>& names) const {
-    const bool named = std::all_of(items_.begin(), items_.end(), [](const auto& s) { return !s.empty(); });
-    if (named && !items_.empty()) {
+    if (named()) {
       std::vector<int> out;
       for (const auto& n : names) {
-        auto it = std::find(items_.begin(), items_.end(), n);
-        if (it == items_.end()) it = std::find(items_.begin(), items_.end(), object_of(n));  // a view of a labelled object
-        if (it == items_.end()) throw std::invalid_argument("labels: no label for training row '" + n + "'");
-        out.push_back(labels_[size_t(it - items_.begin())]);
+        const auto label = find(n);
+        if (!label) throw std::invalid_argument("labels: no label for training row '" + n + "'");
+        out.push_back(*label);
       }
       return out;
     }
@@ -214,6 +226,66 @@ struct LabelledRows {
     return err;
   }
   bool complete() const { return !train.empty() && !queries.empty(); }
+
+  // The training rows with their labels. With skip_unlabelled, a named row whose item has no
+  // label is left out (and listed in left_out) instead of being an error: e.g. the view of an
+  // object whose every trial was skipped, so that no categorisation has it. Throws
+  // std::invalid_argument naming the mismatch, or when no labelled row is left.
+  struct Training {
+    Eigen::MatrixXd values;
+    std::vector<std::string> names, left_out;
+    std::vector<int> labels;
+  };
+  Training training(bool skip_unlabelled) const {
+    Training t;
+    if (!skip_unlabelled || !labels.named()) {
+      t.values = train.values();
+      t.names = train.names();
+      t.labels = labels.for_rows(t.names);
+      return t;
+    }
+    std::vector<Eigen::Index> kept;
+    for (size_t r = 0; r < train.names().size(); ++r) {
+      const std::string& name = train.names()[r];
+      if (const auto label = labels.find(name)) {
+        kept.push_back(Eigen::Index(r));
+        t.names.push_back(name);
+        t.labels.push_back(*label);
+      } else {
+        t.left_out.push_back(name);
+      }
+    }
+    if (kept.empty()) throw std::invalid_argument("labels: none of the " + std::to_string(train.names().size()) +
+                                                  " training rows has a label");
+    t.values = train.values()(kept, Eigen::all);
+    return t;
+  }
 };
+
+}  // namespace grounded::data
+
+namespace grounded::data {
+
+// The `unlabelled` param of the supervised nodes (learn.Knn, learn.SparseCoding).
+inline Contract with_unlabelled_param(Contract c) {
+  return std::move(c.param_enum(
+      "unlabelled", {"error", "skip"}, "error",
+      "a training row named for an item that has no label: error, or skip it (it is left out of training and "
+      "named in the node's result, `left_out`: e.g. the view of an object whose every trial was skipped, so that "
+      "no categorisation has it)"));
+}
+
+// The training set as the node's `unlabelled` param says; the rows left out go into the node's
+// result and a note.
+inline LabelledRows::Training labelled_training(Context& ctx, const LabelledRows& in) {
+  LabelledRows::Training t = in.training(ctx.param<std::string>("unlabelled") == "skip");
+  if (!t.left_out.empty()) {
+    ctx.result()["left_out"] = t.left_out;
+    std::string names;
+    for (const auto& n : t.left_out) names += (names.empty() ? "" : ", ") + n;
+    ctx.note("training rows without a label, left out: " + names);
+  }
+  return t;
+}
 
 }  // namespace grounded::data

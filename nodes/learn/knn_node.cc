@@ -9,7 +9,7 @@ namespace grounded::learn {
 class KnnNode : public Node {
  public:
   static Contract contract() {
-    return Contract("learn.Knn", "k-NN classification (Euclidean; equal distances: lower training row first)")
+    return data::with_unlabelled_param(Contract("learn.Knn", "k-NN classification (Euclidean; equal distances: lower training row first)")
         .input("train", "Matrix", "training rows; packets are stacked")
         .input("train_labels", "Any", "a label per training row: Labels (matched by item) or a one-column Matrix")
         .input("queries", "Matrix", "rows to classify")
@@ -17,7 +17,7 @@ class KnnNode : public Node {
         .param_int("k", 3, "neighbours that vote", 1, 1e9)
         .param_enum("ties", {"smallest", "nearest"}, "smallest",
                     "equal votes: smallest = the smallest label (sklearn); nearest = the tied label whose neighbour "
-                    "is nearest, for labels without an order such as a clustering's categories (nodes/learn/knn.h)");
+                    "is nearest, for labels without an order such as a clustering's categories (nodes/learn/knn.h)"));
   }
 
   Status process(Context& ctx) override {
@@ -28,10 +28,10 @@ class KnnNode : public Node {
   Status close(Context& ctx) override {
     if (!in_.complete()) return node_error(ctx, "no training rows or no query rows arrived");
     return data::guarded(ctx, "", [&]() -> Status {
-      const std::vector<int> labels = in_.labels.for_rows(in_.train.names());
+      const data::LabelledRows::Training train = data::labelled_training(ctx, in_);
       ctx.emit("labels",
                data::Labels{in_.queries.names(),
-                            knn_predict(in_.train.values(), labels, in_.queries.values(), ctx.param<int>("k"),
+                            knn_predict(train.values, train.labels, in_.queries.values(), ctx.param<int>("k"),
                                         ctx.param<std::string>("ties") == "nearest" ? KnnTies::nearest
                                                                                     : KnnTies::smallest_label)},
                nullptr);

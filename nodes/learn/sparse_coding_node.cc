@@ -10,7 +10,7 @@ namespace grounded::learn {
 class SparseCodingNode : public Node {
  public:
   static Contract contract() {
-    return Contract("learn.SparseCoding",
+    return data::with_unlabelled_param(Contract("learn.SparseCoding",
                     "Sparse coding (feature-sign search + Lagrange-dual bases), then 1-NN on the weights")
         .input("train", "Matrix", "training rows (e.g. flattened depth images); packets are stacked")
         .input("train_labels", "Any", "a label per training row: Labels (matched by item) or a one-column Matrix")
@@ -22,7 +22,7 @@ class SparseCodingNode : public Node {
         .param_float("gamma", 0.4, "L1 weight gamma", 0.0)
         .param_float("basis_norm", 1.0, "bound c on each squared basis norm", 0.0)
         .param_int("iterations", 100, "alternations of the weight and basis steps", 1, 1e6)
-        .param_int("seed", -1, "initial bases; -1 derives it from the graph seed", -1, 9.0e18);
+        .param_int("seed", -1, "initial bases; -1 derives it from the graph seed", -1, 9.0e18));
   }
 
   Status process(Context& ctx) override {
@@ -39,16 +39,18 @@ class SparseCodingNode : public Node {
     o.iterations = ctx.param<int>("iterations");
     o.seed = data::seed_param(ctx);
     return data::guarded(ctx, "", [&]() -> Status {
-      const std::vector<int> labels = in_.labels.for_rows(in_.train.names());
-      const SparseCodingModel model = train_sparse_coding(in_.train.values(), o);
+      const data::LabelledRows::Training train = data::labelled_training(ctx, in_);
+      const SparseCodingModel model = train_sparse_coding(train.values, o);
       std::vector<std::string> columns;
       for (int k = 0; k < o.bases; ++k) columns.push_back("w" + std::to_string(k + 1));
       const Eigen::MatrixXd qw = sparse_encode(model.bases, in_.queries.values(), o.gamma);
-      ctx.result() = {{"objective", model.objective}, {"iterations", model.iterations}};
+      ctx.result()["objective"] = model.objective;
+      ctx.result()["iterations"] = model.iterations;
       ctx.emit("labels",
-               data::Labels{in_.queries.names(), sparse_coding_classify(model, labels, in_.queries.values(), o.gamma)},
+               data::Labels{in_.queries.names(),
+                            sparse_coding_classify(model, train.labels, in_.queries.values(), o.gamma)},
                nullptr);
-      ctx.emit("weights", data::Table{model.weights, columns, in_.train.names()}, nullptr);
+      ctx.emit("weights", data::Table{model.weights, columns, train.names}, nullptr);
       ctx.emit("query_weights", data::Table{qw, columns, in_.queries.names()}, nullptr);
       return {};
     });

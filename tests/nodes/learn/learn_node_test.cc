@@ -69,6 +69,17 @@ nodes:
     outputs: {matrix: queries}
 )";
 
+// kKnnGraph's rows as the library sees them: training rows in stream order, their labels
+// matched by item, the queries.
+struct KnnData {
+  Eigen::MatrixXd train, queries;
+  std::vector<int> labels{0, 0, 1, 1, 1};
+  KnnData() : train(5, 2), queries(3, 2) {
+    train << 0, 0, 0, 1, 5, 5, 6, 5, 5, 6;
+    queries << 0.2, 0.3, 5.5, 5.5, 3, 3;
+  }
+};
+
 TEST(KnnNode, LabelsMatchedByItemAndHandWorkedVotes) {
   const auto dir = temp_dir("knn");
   const auto out = run(dir, std::string(kKnnGraph) + R"(
@@ -87,12 +98,8 @@ TEST(KnnNode, LabelsMatchedByItemAndHandWorkedVotes) {
   EXPECT_EQ(r["j"]["labels"], nlohmann::json({0, 1, 1}));
   // k = 1: q2's nearest is box/0 (distance^2 8 < cup/0's 18).
   EXPECT_EQ(r["j1"]["labels"], nlohmann::json({0, 1, 1}));
-  Eigen::MatrixXd train(5, 2);
-  train << 0, 0, 0, 1, 5, 5, 6, 5, 5, 6;
-  Eigen::MatrixXd queries(3, 2);
-  queries << 0.2, 0.3, 5.5, 5.5, 3, 3;
-  const std::vector<int> labels{0, 0, 1, 1, 1};
-  EXPECT_EQ(r["j"]["labels"], nlohmann::json(learn::knn_predict(train, labels, queries, 3)));
+  const KnnData d;
+  EXPECT_EQ(r["j"]["labels"], nlohmann::json(learn::knn_predict(d.train, d.labels, d.queries, 3)));
 }
 
 TEST(SparseCodingNode, LabelsAndWeightsEqualTheLibrary) {
@@ -105,22 +112,70 @@ TEST(SparseCodingNode, LabelsAndWeightsEqualTheLibrary) {
 )");
   ASSERT_TRUE(out.ok()) << sigtest::describe(out);
   const auto& r = out.results_json["results"];
-  Eigen::MatrixXd train(5, 2);
-  train << 0, 0, 0, 1, 5, 5, 6, 5, 5, 6;
-  Eigen::MatrixXd queries(3, 2);
-  queries << 0.2, 0.3, 5.5, 5.5, 3, 3;
-  const std::vector<int> labels{0, 0, 1, 1, 1};
+  const KnnData d;
   learn::SparseCodingOptions o;
   o.gamma = 0.1;
   o.seed = 5;
   o.iterations = 30;
-  const auto model = learn::train_sparse_coding(train, o);
-  EXPECT_EQ(r["j"]["labels"], nlohmann::json(learn::sparse_coding_classify(model, labels, queries, 0.1)));
+  const auto model = learn::train_sparse_coding(d.train, o);
+  EXPECT_EQ(r["j"]["labels"], nlohmann::json(learn::sparse_coding_classify(model, d.labels, d.queries, 0.1)));
   EXPECT_EQ(r["j"]["labels"][1], 1);
   EXPECT_EQ(r["w_json"]["rows"], nlohmann::json({"cup/0", "cup/1", "box/0", "box/1", "box/2"}));
   EXPECT_EQ(r["w_json"]["columns"], nlohmann::json({"w1", "w2"}));
   EXPECT_TRUE(sigtest::same(sigtest::json_matrix(r["w_json"]["values"]), model.weights));
-  EXPECT_TRUE(sigtest::same(sigtest::json_matrix(r["qw_json"]["values"]), learn::sparse_encode(model.bases, queries, 0.1)));
+  EXPECT_TRUE(sigtest::same(sigtest::json_matrix(r["qw_json"]["values"]), learn::sparse_encode(model.bases, d.queries, 0.1)));
+}
+
+// A training row of an item with no label (the view of an object that no categorisation has,
+// every trial of it having been skipped): an error unless `unlabelled: skip`, which trains on
+// the labelled rows alone and names the row left out.
+std::string with_an_unlabelled_pot(const std::string& knn_params, const std::string& sc_params) {
+  std::string g = kKnnGraph;
+  const std::string last_train = "        - {object: box, trial: 2, matrix: [[5, 6]]}\n";
+  g.replace(g.find(last_train), last_train.size(), last_train + "        - {object: pot, trial: 0, matrix: [[5.5, 5.5]]}\n");
+  return g + "  - {id: knn, type: learn.Knn, params: {k: 3" + knn_params +
+         "}, inputs: {train: train, train_labels: labels, queries: queries}, outputs: {labels: pred}}\n"
+         "  - {id: sc, type: learn.SparseCoding, params: {bases: 2, gamma: 0.1, seed: 5, iterations: 30" + sc_params +
+         "}, inputs: {train: train, train_labels: labels, queries: queries}, outputs: {labels: sc_pred, weights: w}}\n"
+         "  - {id: j, type: io.WriteJson, inputs: {in: pred}}\n"
+         "  - {id: w_json, type: io.WriteJson, inputs: {in: w}}\n";
+}
+
+TEST(LearnNodes, AnUnlabelledTrainingRowIsAnErrorUnlessSkipped) {
+  const auto strict = run(temp_dir("learn_unlabelled_error"), with_an_unlabelled_pot("", ""));
+  EXPECT_NE(sigtest::run_error(strict).find("labels: no label for training row 'pot/0'"), std::string::npos)
+      << sigtest::describe(strict);
+
+  const auto out = run(temp_dir("learn_unlabelled_skip"),
+                       with_an_unlabelled_pot(", unlabelled: skip", ", unlabelled: skip"));
+  ASSERT_TRUE(out.ok()) << sigtest::describe(out);
+  const auto& r = out.results_json["results"];
+  EXPECT_EQ(r["knn"]["left_out"], nlohmann::json({"pot/0"}));
+  EXPECT_EQ(r["sc"]["left_out"], nlohmann::json({"pot/0"}));
+  // The same answers as without the pot, and the bases learnt from the labelled rows alone.
+  const KnnData d;
+  EXPECT_EQ(r["j"]["labels"], nlohmann::json(learn::knn_predict(d.train, d.labels, d.queries, 3)));
+  EXPECT_EQ(r["w_json"]["rows"], nlohmann::json({"cup/0", "cup/1", "box/0", "box/1", "box/2"}));
+}
+
+TEST(LearnNodes, SkippingLeavesAtLeastOneLabelledRow) {
+  const auto dir = temp_dir("learn_none_labelled");
+  const auto out = run(dir, R"(
+graph: none
+nodes:
+  - id: train
+    type: test.sig.Emit
+    params: {packets: [{object: pot, trial: 0, matrix: [[0, 0]]}]}
+    outputs: {matrix: train}
+  - id: labels
+    type: test.sig.Emit
+    params: {packets: [{labels: [1], items: [box]}]}
+    outputs: {labels: labels}
+  - {id: knn, type: learn.Knn, params: {k: 1, unlabelled: skip}, inputs: {train: train, train_labels: labels, queries: train}, outputs: {labels: pred}}
+  - {id: j, type: io.WriteJson, inputs: {in: pred}}
+)");
+  EXPECT_NE(sigtest::run_error(out).find("labels: none of the 1 training rows has a label"), std::string::npos)
+      << sigtest::describe(out);
 }
 
 TEST(LearnNodes, ShapeAndLabelMismatchesAreErrors) {
