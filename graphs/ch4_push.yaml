@@ -8,6 +8,7 @@ description: >
 params:
   objects: []       # a subset of the object set for a quick run; [] = all of them
   behaviour_params: []  # behaviour options other than the defaults, e.g. [shake.duration_s=3] (docs/hal.md)
+  grasp_assist: protocol  # the sim's grasp assist: protocol (its setting: on), on or off
   trials: 100        # pushes per object (thesis: 100)
   # px: moving when displaced more than this between two consecutive frames. The thesis's 10 px
   # belongs to its ZCam placement; the simulated ZCam sees 10 cm of push as ~35 px, and a push of
@@ -18,7 +19,8 @@ hal: {binding: sim}
 nodes:
   - id: session
     type: hal.Session
-    params: {protocol: ch4, trials: "${trials}", objects: "${objects}", behaviour_params: "${behaviour_params}"}
+    params: {protocol: ch4, trials: "${trials}", objects: "${objects}", behaviour_params: "${behaviour_params}",
+             grasp_assist: "${grasp_assist}"}
     outputs: {rgb: rgb, depth: depth, colours: colours, background: background, truth: truth, report: session, interaction_truth: interactions, commands: commands}
 
   # --- what happened: outcome classes of the pushes -----------------------------------------

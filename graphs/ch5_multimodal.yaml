@@ -9,6 +9,7 @@ description: >
 params:
   objects: []       # a subset of the object set for a quick run; [] = all of them
   behaviour_params: []  # behaviour options other than the defaults, e.g. [shake.duration_s=3] (docs/hal.md)
+  grasp_assist: protocol  # the sim's grasp assist: protocol (its setting: on), on or off
   trials: 100      # interactions per object and behaviour (thesis: 100)
   behaviours: [drop_block, grasp_object, move_right, shake, flip, drop_object]
   som_rows: 6
@@ -24,7 +25,8 @@ hal: {binding: sim}
 nodes:
   - id: session
     type: hal.Session
-    params: {protocol: ch5, trials: "${trials}", objects: "${objects}", behaviour_params: "${behaviour_params}"}
+    params: {protocol: ch5, trials: "${trials}", objects: "${objects}", behaviour_params: "${behaviour_params}",
+             grasp_assist: "${grasp_assist}"}
     outputs: {rgb: rgb, depth: depth, audio: audio, colours: colours, background: background, truth: truth, report: session, interaction_truth: interactions, commands: commands}
 
   - foreach: {behaviour: "${behaviours}"}

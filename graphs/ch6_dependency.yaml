@@ -9,6 +9,7 @@ description: >
 params:
   objects: []       # a subset of the object set for a quick run; [] = all of them
   behaviour_params: []  # behaviour options other than the defaults, e.g. [shake.duration_s=3] (docs/hal.md)
+  grasp_assist: protocol  # the sim's grasp assist: protocol (its setting: on), on or off
   blocks: []        # a subset of the five blocks; [] = all of them
   trials: 1          # trials per object and block (thesis: 1, i.e. 5 per object)
   flow: farneback    # the flow cap's dense flow; dis: the run in a third of the time, a little worse (docs/reproducing.md)
@@ -18,7 +19,8 @@ hal: {binding: sim}
 nodes:
   - id: session
     type: hal.Session
-    params: {protocol: ch6, trials: "${trials}", objects: "${objects}", blocks: "${blocks}", behaviour_params: "${behaviour_params}"}
+    params: {protocol: ch6, trials: "${trials}", objects: "${objects}", blocks: "${blocks}", behaviour_params: "${behaviour_params}",
+             grasp_assist: "${grasp_assist}"}
     outputs: {camera: camera, colours: colours, truth: truth, report: session, interaction_truth: interactions, commands: commands}
   - id: track
     type: vision.ColorBlobTracker

@@ -96,7 +96,8 @@ class SessionNode : public Node {
                 "at the end: per interaction <object>/<trial>/<behaviour>, block_inside, block_outside or "
                 "block_off_table at its end, from the simulation's ground truth (evaluation only; unknown on "
                 "a real robot)")
-        .output("report", "Matrix", "at the end: one row trials, skipped_trials, failed_attempts, objects, simulated_s")
+        .output("report", "Matrix", "at the end: one row trials, skipped_trials, failed_attempts, objects, simulated_s, "
+                                   "assisted_trials (trials done in which the sim's grasp assist engaged)")
         .output("commands", "RobotCommands",
                 "the session's robot transcript: every motion command the behaviours and the experimenter gave "
                 "(waits, joint and Cartesian targets, hand open/grasp, trial resets) and what the robot answered, "
@@ -107,6 +108,9 @@ class SessionNode : public Node {
                     "a subset of the protocol's objects, in this order (e.g. a quick run); empty: the protocol's")
         .param_list("blocks", ParamKind::StringList, nlohmann::json::array(),
                     "blocks to use instead of the protocol's (names in graphs/objects/blocks.yaml); empty: the protocol's")
+        .param_enum("grasp_assist", {"protocol", "on", "off"}, "protocol",
+                    "the sim's grasp assist (a palm-object joint once a closing grasp is stable, logged per trial): "
+                    "the protocol's setting, or on or off whatever it says")
         .param_int("trials", -1, "interactions per object and block; -1: the protocol's", -1, 1e7)
         .param_int("seed", -1, "session seed; -1 derives it from the graph seed", -1, 9.0e18)
         .param_bool("noise", true, "sensor noise (depth, pixels, room noise)")
@@ -223,15 +227,25 @@ class SessionNode : public Node {
     ctx.emit("interaction_truth", data::TruthLabels{std::move(truth_items_), std::move(truth_classes_)});
     const auto& p = session_->progress();
     data::Table report;
-    report.columns = {"trials", "skipped_trials", "failed_attempts", "objects", "simulated_s"};
-    report.values.resize(1, 5);
+    report.columns = {"trials", "skipped_trials", "failed_attempts", "objects", "simulated_s", "assisted_trials"};
+    report.values.resize(1, 6);
     report.values << double(p.trials_done), double(p.skipped.size()), double(p.failed_attempts),
-        double(session_->objects().size()), p.sim_seconds;
+        double(session_->objects().size()), p.sim_seconds, double(p.assisted_trials);
     ctx.emit("report", std::move(report));
     emit_commands(ctx, std::nullopt);
     for (const auto& s : p.skipped) ctx.note("skipped after repeated failed grasps: " + s);
     show_progress(ctx, true);
     ctx.stop();
+    // Nothing was recorded: say why here rather than leave the first node that needed data to
+    // fail on having none.
+    if (p.trials_done == 0 && !p.skipped.empty()) {
+      const bool assist_off = !session_->protocol().grasp_assist && binding_of(ctx) == "sim";
+      return node_error(ctx, "every one of the " + std::to_string(p.skipped.size()) +
+                                 " trials was skipped after repeated failed grasps, so nothing was recorded" +
+                                 (assist_off ? " (the sim's grasp assist is off, and by friction alone the hand "
+                                               "lifts no object by its rim: sim/README.md)"
+                                             : ""));
+    }
     return {};
   }
 

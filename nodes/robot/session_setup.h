@@ -22,8 +22,8 @@ struct SessionSetup {
   hal::SessionOptions options;
 };
 
-// The protocol that hal.Session's params name, with the node's subsets of objects and blocks in
-// place of the protocol file's. input_path resolves a protocol file as Context::input_path does.
+// The protocol that hal.Session's params name, with the node's subsets of objects and blocks and
+// its grasp assist setting in place of the protocol file's. input_path resolves a protocol file as Context::input_path does.
 // Throws std::invalid_argument for a protocol that does not load.
 inline hal::Protocol session_protocol(const nlohmann::json& params,
                                       const std::function<std::filesystem::path(const std::string&)>& input_path) {
@@ -34,6 +34,8 @@ inline hal::Protocol session_protocol(const nlohmann::json& params,
   if (!objects.empty()) p.objects = objects, p.select_line = 0;
   const auto blocks = params.at("blocks").get<std::vector<std::string>>();
   if (!blocks.empty()) p.blocks = blocks, p.blocks_line = 0;
+  const auto assist = params.at("grasp_assist").get<std::string>();
+  if (assist != "protocol") p.grasp_assist = assist == "on";
   return p;
 }
 
