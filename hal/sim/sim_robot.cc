@@ -66,15 +66,20 @@ class SimRobot::SimHand : public Hand {
   SimHand(sim::Hand& hand, double max_force) : Hand(max_force), hand_(hand) {}
   bool settled() const override { return hand_.settled(); }
   // Inner (proximal) joints are entries 2..4 of the sim's order (spread F1, F2; inner F1..F3;
-  // distal F1..F3). On nothing they close to 140 degrees; a finger that stalled more than
-  // 20 degrees short of that is on an object.
+  // distal F1..F3). On nothing they close to 140 degrees; a finger that stopped more than
+  // 20 degrees short of that is on an object. One still closing short of it is not: an object
+  // that slipped out of the fingers leaves them closing on nothing for a second before they
+  // reach the stop, and counted by position alone it was reported held (with the grasp assist
+  // off, 22 of 60 chapter-5 grasps that lifted nothing). While the grasp assist is engaged the
+  // fingers cannot lose what they hold (it is fixed to the palm), so a finger still settling counts.
   bool grasp_succeeded() const override {
     if (!hand_.closing()) return false;
     const Eigen::Matrix<double, 8, 1> q = hand_.joint_positions();
     const double open_limit = 120.0 * M_PI / 180.0;
-    int stalled = 0;
-    for (int i = 2; i <= 4; ++i) stalled += q[i] < open_limit ? 1 : 0;
-    return stalled >= 2;
+    const bool assisted = hand_.grasp_assist_engaged();
+    int on_object = 0;
+    for (int k = 0; k < 3; ++k) on_object += q[2 + k] < open_limit && (assisted || !hand_.finger_closing(k)) ? 1 : 0;
+    return on_object >= 2;
   }
   Eigen::VectorXd joint_positions() const override { return hand_.joint_positions(); }
 

@@ -195,6 +195,13 @@ bool Hand::settled() const {
   return true;
 }
 
+bool Hand::finger_closing(int k) const {
+  if (k < 0 || k > 2) throw std::invalid_argument("Hand::finger_closing: no finger " + std::to_string(k));
+  const Finger& f = fingers_[k];
+  const double oldest = f.inner_history[size_t(f.history_next)];  // the ring's next slot is its oldest
+  return dJointGetHingeAngle(f.inner) - oldest > 0.05;
+}
+
 Eigen::Matrix<double, 8, 1> Hand::joint_positions() const {
   Eigen::Matrix<double, 8, 1> q;
   q[0] = dJointGetHingeAngle(fingers_[0].spread);
@@ -214,6 +221,8 @@ void Hand::tick(World& world, bool assist_enabled) {
   }
   for (Finger& f : fingers_) {
     const double inner = dJointGetHingeAngle(f.inner), distal = dJointGetHingeAngle(f.distal);
+    f.inner_history[size_t(f.history_next)] = inner;
+    f.history_next = (f.history_next + 1) % Finger::kInnerHistory;
     const bool still = std::abs(hinge_rate(f.inner)) < 0.05;
     f.stall_ticks = still ? f.stall_ticks + 1 : 0;
     if (closing_) {

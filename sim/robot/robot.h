@@ -18,6 +18,7 @@
 // Proprioception: one sample every 2 ms: time, joint positions, velocities and torques (the
 // motor's constraint torque about each axis, from ODE joint feedback) of every arm, plus the hand.
 #pragma once
+#include <array>
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -45,6 +46,10 @@ class Hand {
   bool closing() const { return closing_; }
   // True once every finger has stopped (stalled on an object or at its limit).
   bool settled() const;
+  // Whether finger k (0 = F1, 1 = F2, 2 = F3) is closing: its inner joint turned more than
+  // 0.05 rad towards the palm over the last 100 ms (a finger closing on nothing moves 0.15 rad in
+  // that time; one pressing on an object jitters by about 0.01).
+  bool finger_closing(int k) const;
   Eigen::Matrix<double, 8, 1> joint_positions() const;
   bool grasp_assist_engaged() const { return assist_joint_ != nullptr; }
   bool grasp_assist_ever_engaged() const { return assist_ever_; }
@@ -60,6 +65,10 @@ class Hand {
     bool broken_away = false;
     int stall_ticks = 0;
     std::vector<int> bodies;
+    // The inner joint's angle at each of the last kInnerHistory controller ticks (a ring).
+    static constexpr int kInnerHistory = 50;  // 100 ms at 500 Hz
+    std::array<double, kInnerHistory> inner_history{};
+    int history_next = 0;
   };
   void tick(World& world, bool assist_enabled);
   void update_assist(World& world);

@@ -214,6 +214,18 @@ TEST(Behaviours, GraspObjectReportsWhetherItHoldsTheObject) {
   EXPECT_LT(t.object().z(), 0.02);
 }
 
+// Without the grasp assist, friction alone does not hold a rim-grasped bucket (sim/README.md:
+// the fingertips' point contacts cannot bear the moment of its weight about the rim), and the
+// report must say so: the object slips out during the lift while the fingers are still closing
+// short of their stop, which a test of finger position alone took for a hold.
+TEST(Behaviours, GraspObjectWithoutTheAssistReportsWhatTheFingersHold) {
+  for (std::uint64_t seed : {0, 1, 2}) {
+    Trial t("red_bucket", seed, /*assist=*/false);
+    const GraspResult g = grasp_object(*t.robot, t.object_mark(), t.spec.top.x(), t.spec.height);
+    EXPECT_EQ(g.grasped, t.object().z() > 0.10) << "seed " << seed << ": object at z " << t.object().z();
+  }
+}
+
 // Same seeds, same calls: the same world, bit for bit, after a whole behaviour sequence.
 TEST(Behaviours, SequenceIsDeterministicForASeed) {
   auto run = [](std::uint64_t seed) {
