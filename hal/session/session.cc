@@ -191,12 +191,14 @@ void Session::take_unit(UnitResult r) {
   }
   rethrow_unit_error(r);
   progress_.failed_attempts += r.failed_attempts;
-  if (r.skipped.empty()) {
+  if (!r.skipped.empty()) {
+    progress_.skipped.push_back(std::move(r.skipped));
+  } else {
     ++progress_.trials_done;
+    // Each interaction says whether the assist had engaged in its trial by the interaction's end.
     const auto assisted = [](const RecordedInteraction& x) { return x.grasp_assist_engaged; };
     if (std::any_of(r.interactions.begin(), r.interactions.end(), assisted)) ++progress_.assisted_trials;
   }
-  else progress_.skipped.push_back(std::move(r.skipped));
   progress_.sim_seconds = own_worlds_ ? sim_seconds_ : r.sim_seconds;
   for (auto& x : r.interactions) ready_.push_back(std::move(x));
   ++next_trial_;

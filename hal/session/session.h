@@ -103,7 +103,8 @@ struct RecordedInteraction {
 
 struct SessionProgress {
   std::int64_t trials_done = 0, trials_total = 0, failed_attempts = 0;
-  std::int64_t assisted_trials = 0;  // trials done in which the sim's grasp assist held the object
+  std::int64_t assisted_trials = 0;  // trials done in which the sim's grasp assist had engaged by the
+                                     // end of a recorded interaction
   std::vector<std::string> skipped;  // trials given up after Protocol::grasp_retries failed grasps
   double sim_seconds = 0;
 };

@@ -23,7 +23,8 @@ struct SessionSetup {
 };
 
 // The protocol that hal.Session's params name, with the node's subsets of objects and blocks and
-// its grasp assist setting in place of the protocol file's. input_path resolves a protocol file as Context::input_path does.
+// its grasp assist setting in place of the protocol file's. input_path resolves a protocol file
+// as Context::input_path does.
 // Throws std::invalid_argument for a protocol that does not load.
 inline hal::Protocol session_protocol(const nlohmann::json& params,
                                       const std::function<std::filesystem::path(const std::string&)>& input_path) {
