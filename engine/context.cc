@@ -165,10 +165,13 @@ void Context::note(const std::string& text) const {
 }
 
 Status node_error(const Context& ctx, const std::string& message) {
-  // While it opens (or closes having seen nothing) a node has no time to name.
-  const std::string when =
-      ctx.timestamp() == kTimestampMin ? "before its first packet" : "at t=" + std::to_string(ctx.timestamp()) + " ns";
-  return Error("node '" + ctx.node_id() + "' (" + ctx.node_type() + ") " + when + ": " + message);
+  // While it opens (or closes having seen nothing) a node has no time to name; a source, which
+  // has no inputs, never has one, whatever it has emitted.
+  const bool source = ctx.rt_->phase == detail::NodeRuntime::Phase::Source;
+  const std::string when = ctx.timestamp() != kTimestampMin ? " at t=" + std::to_string(ctx.timestamp()) + " ns"
+                           : source                        ? ""
+                                                           : " before its first packet";
+  return Error("node '" + ctx.node_id() + "' (" + ctx.node_type() + ")" + when + ": " + message);
 }
 
 }  // namespace grounded

@@ -135,6 +135,7 @@ class Context {
   void note(const std::string& text) const;
 
  private:
+  friend Status node_error(const Context& ctx, const std::string& message);  // reads the call's phase
   detail::NodeRuntime* rt_;
 };
 

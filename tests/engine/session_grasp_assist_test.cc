@@ -79,8 +79,9 @@ TEST(SessionGraspAssist, ASessionThatRecordedNothingSaysWhy) {
   const RunOutcome out = run_graph_file(req);
   ASSERT_FALSE(out.ok());
   const std::string e = out.status ? out.diagnostics.to_string() : out.status.error().to_string();
-  EXPECT_THAT(e, HasSubstr("node 'session'"));
-  EXPECT_THAT(e, HasSubstr("every one of the 1 trials was skipped after repeated failed grasps"));
+  // A source has no input timestamp to name (not "before its first packet": it has emitted).
+  EXPECT_THAT(e, HasSubstr("node 'session' (hal.Session): every one of the 1 trials was skipped after repeated "
+                           "failed grasps"));
   EXPECT_THAT(e, HasSubstr("the sim's grasp assist is off"));
 }
 
