@@ -239,7 +239,8 @@ class SessionNode : public Node {
     // Nothing was recorded: say why here rather than leave the first node that needed data to
     // fail on having none.
     if (p.trials_done == 0 && !p.skipped.empty()) {
-      const bool assist_off = !session_->protocol().grasp_assist && binding_of(ctx) == "sim";
+      // A simulated world (sim, wam:emulated) has the assist; a real robot simulates nothing.
+      const bool assist_off = !session_->protocol().grasp_assist && p.sim_seconds > 0;
       return node_error(ctx, "every one of the " + std::to_string(p.skipped.size()) +
                                  " trials was skipped after repeated failed grasps, so nothing was recorded" +
                                  (assist_off ? " (the sim's grasp assist is off, and by friction alone the hand "

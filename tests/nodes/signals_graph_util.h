@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/graph_runner.h"
-#include "engine/registry.h"
 #include <opencv2/imgproc.hpp>
 
+#include "engine/graph_runner.h"
+#include "engine/registry.h"
 #include "nodes/data/image.h"
 #include "nodes/data/signals.h"
 #include "nodes/data/table.h"
