@@ -244,6 +244,12 @@ SparseCodingModel train_sparse_coding(const Eigen::MatrixXd& samples, const Spar
     throw std::invalid_argument("sparse_coding: iterations must be >= 1, got " + std::to_string(options.iterations));
   check_finite(samples, "sparse_coding");
   const Eigen::MatrixXd X = samples.transpose();  // m × N, Lee's layout
+  double gamma = options.gamma;
+  if (options.gamma_scale == GammaScale::DataSd) {
+    // Constant rows have s.d. 0 and get no L1 weight: plain least squares, no division.
+    const double mean = X.mean();
+    gamma *= std::sqrt((X.array() - mean).square().mean());
+  }
   const Eigen::Index m = X.rows();
 
   // Lee's initialisation: uniform in [-0.5, 0.5), centred per basis, unit norm.
@@ -257,12 +263,13 @@ SparseCodingModel train_sparse_coding(const Eigen::MatrixXd& samples, const Spar
     if (norm == 0) B(0, j) = std::sqrt(options.basis_norm);
   }
   auto objective = [&](const Eigen::MatrixXd& S) {
-    return 0.5 * (X - B * S).squaredNorm() + options.gamma * S.cwiseAbs().sum();
+    return 0.5 * (X - B * S).squaredNorm() + gamma * S.cwiseAbs().sum();
   };
   SparseCodingModel model;
+  model.l1_weight = gamma;
   double previous = std::numeric_limits<double>::infinity();
   for (int it = 0; it < options.iterations; ++it) {
-    const Eigen::MatrixXd S = sparse_encode(B, samples, options.gamma).transpose();  // n × N
+    const Eigen::MatrixXd S = sparse_encode(B, samples, gamma).transpose();  // n × N
     B = learn_bases_dual(X, S, options.basis_norm, B);
     const double f = objective(S);
     model.iterations = it + 1;
@@ -271,14 +278,14 @@ SparseCodingModel train_sparse_coding(const Eigen::MatrixXd& samples, const Spar
     previous = f;
   }
   model.bases = B;
-  model.weights = sparse_encode(B, samples, options.gamma);
+  model.weights = sparse_encode(B, samples, gamma);
   model.objective = objective(model.weights.transpose());
   return model;
 }
 
 std::vector<int> sparse_coding_classify(const SparseCodingModel& model, std::span<const int> labels,
-                                        const Eigen::MatrixXd& queries, double gamma) {
-  return knn_predict(model.weights, labels, sparse_encode(model.bases, queries, gamma), 1);
+                                        const Eigen::MatrixXd& queries) {
+  return knn_predict(model.weights, labels, sparse_encode(model.bases, queries, model.l1_weight), 1);
 }
 
 }  // namespace grounded::learn

@@ -19,7 +19,11 @@ class SparseCodingNode : public Node {
         .output("weights", "Matrix", "sparse weights of the training rows, columns w1..wn")
         .output("query_weights", "Matrix", "sparse weights of the query rows")
         .param_int("bases", 2, "number of basis vectors n (thesis: 2)", 1, 1e6)
-        .param_float("gamma", 0.4, "L1 weight gamma", 0.0)
+        .param_float("gamma", 0.4, "L1 weight gamma (see gamma_scale)", 0.0)
+        .param_enum("gamma_scale", {"absolute", "data_sd"}, "absolute",
+                    "absolute: gamma is in the rows' own units; data_sd: gamma is for rows of unit s.d. (as "
+                    "Lee et al.'s demo data), the weight applied is gamma x the training rows' s.d., so the codes "
+                    "do not depend on the rows' units")
         .param_float("basis_norm", 1.0, "bound c on each squared basis norm", 0.0)
         .param_int("iterations", 100, "alternations of the weight and basis steps", 1, 1e6)
         .param_int("seed", -1, "initial bases; -1 derives it from the graph seed", -1, 9.0e18));
@@ -35,6 +39,7 @@ class SparseCodingNode : public Node {
     SparseCodingOptions o;
     o.bases = ctx.param<int>("bases");
     o.gamma = ctx.param<double>("gamma");
+    o.gamma_scale = ctx.param<std::string>("gamma_scale") == "data_sd" ? GammaScale::DataSd : GammaScale::Absolute;
     o.basis_norm = ctx.param<double>("basis_norm");
     o.iterations = ctx.param<int>("iterations");
     o.seed = data::seed_param(ctx);
@@ -43,12 +48,13 @@ class SparseCodingNode : public Node {
       const SparseCodingModel model = train_sparse_coding(train.values, o);
       std::vector<std::string> columns;
       for (int k = 0; k < o.bases; ++k) columns.push_back("w" + std::to_string(k + 1));
-      const Eigen::MatrixXd qw = sparse_encode(model.bases, in_.queries.values(), o.gamma);
+      const Eigen::MatrixXd qw = sparse_encode(model.bases, in_.queries.values(), model.l1_weight);
       ctx.result()["objective"] = model.objective;
+      ctx.result()["l1_weight"] = model.l1_weight;
       ctx.result()["iterations"] = model.iterations;
       ctx.emit("labels",
                data::Labels{in_.queries.names(),
-                            sparse_coding_classify(model, train.labels, in_.queries.values(), o.gamma)},
+                            sparse_coding_classify(model, train.labels, in_.queries.values())},
                nullptr);
       ctx.emit("weights", data::Table{model.weights, columns, train.names}, nullptr);
       ctx.emit("query_weights", data::Table{qw, columns, in_.queries.names()}, nullptr);

@@ -118,7 +118,7 @@ TEST(SparseCodingNode, LabelsAndWeightsEqualTheLibrary) {
   o.seed = 5;
   o.iterations = 30;
   const auto model = learn::train_sparse_coding(d.train, o);
-  EXPECT_EQ(r["j"]["labels"], nlohmann::json(learn::sparse_coding_classify(model, d.labels, d.queries, 0.1)));
+  EXPECT_EQ(r["j"]["labels"], nlohmann::json(learn::sparse_coding_classify(model, d.labels, d.queries)));
   EXPECT_EQ(r["j"]["labels"][1], 1);
   EXPECT_EQ(r["w_json"]["rows"], nlohmann::json({"cup/0", "cup/1", "box/0", "box/1", "box/2"}));
   EXPECT_EQ(r["w_json"]["columns"], nlohmann::json({"w1", "w2"}));

@@ -143,7 +143,7 @@ TEST(SparseCoding, LearnsTwoBasesAndClassifiesNovelImages) {
   EXPECT_EQ(model.bases.cols(), 2);
   EXPECT_EQ(model.weights.rows(), 10);
   for (int j = 0; j < 2; ++j) EXPECT_LE(model.bases.col(j).squaredNorm(), 1.0 + 1e-8);
-  EXPECT_EQ(sparse_coding_classify(model, labels, test, opt.gamma), truth);
+  EXPECT_EQ(sparse_coding_classify(model, labels, test), truth);
   const SparseCodingModel again = train_sparse_coding(train, opt);
   EXPECT_TRUE(again.bases == model.bases);  // deterministic for a seed
   EXPECT_LT(model.objective, 0.5 * train.squaredNorm());
@@ -153,6 +153,35 @@ TEST(SparseCoding, LearnsTwoBasesAndClassifiesNovelImages) {
   SparseCodingOptions once = opt;
   once.iterations = 1;
   EXPECT_LT(model.objective, train_sparse_coding(train, once).objective);
+}
+
+// GammaScale::DataSd: the same rows in other units (x 255, as 8-bit images of values in [0, 1])
+// give the same bases and the codes times 255. Read as absolute, the same gamma is no penalty at
+// that scale: the codes lose their zeros.
+TEST(SparseCoding, DataSdScaleGivesTheSameCodesInAnyUnits) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Eigen::MatrixXd rows(12, 40);
+  for (Eigen::Index i = 0; i < rows.size(); ++i) rows.data()[i] = u(rng) < 0.5 ? 0.0 : u(rng);
+  SparseCodingOptions o;
+  o.bases = 3;
+  o.gamma = 0.4;
+  o.gamma_scale = GammaScale::DataSd;
+  const SparseCodingModel unit = train_sparse_coding(rows, o);
+  const SparseCodingModel grey = train_sparse_coding(255.0 * rows, o);
+  EXPECT_NEAR(grey.l1_weight, 255.0 * unit.l1_weight, 1e-9 * grey.l1_weight);
+  EXPECT_LT((grey.bases - unit.bases).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((grey.weights - 255.0 * unit.weights).cwiseAbs().maxCoeff(), 1e-6 * 255.0 * unit.weights.cwiseAbs().maxCoeff());
+  const auto zeros = [](const Eigen::MatrixXd& w) { return (w.array() == 0.0).count(); };
+  EXPECT_GT(zeros(unit.weights), 0);
+  EXPECT_EQ(zeros(grey.weights), zeros(unit.weights));
+  o.gamma_scale = GammaScale::Absolute;
+  EXPECT_LT(zeros(train_sparse_coding(255.0 * rows, o).weights), zeros(unit.weights));
+  // Constant rows have s.d. 0: no L1 weight, finite codes.
+  const SparseCodingModel flat = train_sparse_coding(Eigen::MatrixXd::Constant(4, 6, 2.0), SparseCodingOptions{
+      .bases = 1, .gamma = 0.4, .gamma_scale = GammaScale::DataSd});
+  EXPECT_EQ(flat.l1_weight, 0.0);
+  EXPECT_TRUE(flat.weights.allFinite());
 }
 
 TEST(SparseCoding, RejectsBadInput) {
