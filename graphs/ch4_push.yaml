@@ -64,7 +64,7 @@ nodes:
   # --- what it looks like: one depth view per object, sparse coding, 1-NN -------------------
   - id: crop
     type: vision.ObjectCrop
-    # the ZCam's 8-bit depth image, as the thesis's inputs (Fig. 4.4); in metres every sparse code was 0.
+    # the ZCam's 8-bit depth image, as the thesis's inputs (Fig. 4.4).
     # Its missing readings are black (0) in that image, as beyond the window: not filled.
     params: {emit: first, depth_units: grey, fill_missing: false}
     inputs:
@@ -78,15 +78,17 @@ nodes:
     outputs: {rgb: novel_rgb, depth: novel_depth, background: novel_background, truth: novel_truth, commands: novel_commands}
   - id: novel_crop
     type: vision.ObjectCrop
-    # the ZCam's 8-bit depth image, as the thesis's inputs (Fig. 4.4); in metres every sparse code was 0.
+    # the ZCam's 8-bit depth image, as the thesis's inputs (Fig. 4.4).
     # Its missing readings are black (0) in that image, as beyond the window: not filled.
     params: {emit: first, depth_units: grey, fill_missing: false}
     inputs: {image: novel_rgb, depth: novel_depth, background: novel_background}
     outputs: {crop: novel_views}
   - id: visual_model
     type: learn.SparseCoding
-    # skip: an object whose every trial was skipped (its grasps failed) has a view but no category
-    params: {bases: 2, unlabelled: skip}
+    # skip: an object whose every trial was skipped (its grasps failed) has a view but no category.
+    # data_sd: gamma 0.4 (Lee et al.'s) is for rows of unit s.d.; on 8-bit depth it would be no
+    # penalty, and the two bases any rotation of one subspace, as the initial bases' seed falls.
+    params: {bases: 2, gamma_scale: data_sd, unlabelled: skip}
     inputs: {train: views, train_labels: categories, queries: novel_views}
     outputs: {labels: novel_predicted}
   - id: novel
