@@ -17,12 +17,16 @@ void check(const Eigen::MatrixXd& W, const NcutOptions& o) {
   if (W.rows() == 0) throw std::invalid_argument("similarity: empty matrix");
   require_finite(W, "similarity");
   const double scale = std::max(1.0, W.cwiseAbs().maxCoeff());
+  // The first bad entry in row order; the message is built only then (the experience study
+  // checks matrices of up to 2000 x 2000 thousands of times).
+  const auto at = [](Eigen::Index r, Eigen::Index c) {
+    return " at row " + std::to_string(r) + ", column " + std::to_string(c);
+  };
   for (Eigen::Index r = 0; r < W.rows(); ++r) {
     for (Eigen::Index c = 0; c < W.cols(); ++c) {
-      const std::string at = " at row " + std::to_string(r) + ", column " + std::to_string(c);
-      if (W(r, c) < 0.0) throw std::invalid_argument("similarity: negative value" + at);
+      if (W(r, c) < 0.0) throw std::invalid_argument("similarity: negative value" + at(r, c));
       if (c > r && std::abs(W(r, c) - W(c, r)) > 1e-9 * scale) {
-        throw std::invalid_argument("similarity: not symmetric" + at);
+        throw std::invalid_argument("similarity: not symmetric" + at(r, c));
       }
     }
   }
@@ -126,8 +130,8 @@ NcutResult recursive_ncut(const Eigen::MatrixXd& W, const NcutOptions& o) {
     bool split = false;
     if (big_enough) {
       Eigen::MatrixXd sub(m, m);
-      for (Eigen::Index a = 0; a < m; ++a) {
-        for (Eigen::Index c = 0; c < m; ++c) sub(a, c) = W(items[a], items[c]);
+      for (Eigen::Index c = 0; c < m; ++c) {  // column by column: both matrices are column-major
+        for (Eigen::Index a = 0; a < m; ++a) sub(a, c) = W(items[a], items[c]);
       }
       if (o.diagonal == NcutDiagonal::ignore) sub.diagonal().setZero();
       const Bipartition b = best_bipartition(sub, o.spectral);
