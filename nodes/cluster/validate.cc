@@ -6,6 +6,7 @@
 namespace grounded::cluster {
 
 void require_finite(const Eigen::MatrixXd& m, const std::string& name) {
+  if (m.allFinite()) return;  // the common case, in storage order; the loop below finds the first bad entry by row
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
     for (Eigen::Index c = 0; c < m.cols(); ++c) {
       const double v = m(r, c);
