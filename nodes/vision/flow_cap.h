@@ -86,29 +86,49 @@ class FlowCap {
   std::vector<Eigen::VectorXd> update(const cv::Mat& bgr, const std::vector<RawPosition>& raw,
                                       const ParallelFor& parallel = serial_for);
 
+  // update() in two halves, for a batch of frames: push() checks a frame (throwing what update()
+  // would for it) and queues it; drain() returns the queued frames' corrected positions, frame by
+  // frame the same as update() on each. A frame's flow does not depend on the corrected
+  // positions, so drain() gives every queued frame's regions to `parallel` at once (more work side
+  // by side than one frame's two or three regions); only the cap runs in order.
+  void push(const cv::Mat& bgr, const std::vector<RawPosition>& raw);
+  std::vector<std::vector<Eigen::VectorXd>> drain(const ParallelFor& parallel = serial_for);
+  std::size_t queued() const { return queue_bgr_.size(); }
+
   // The largest flow magnitude (px) inside `box` of the last flow field; 0
   // before the second frame.
   double max_flow_in(const cv::Rect& box) const;
 
-  // Forget the previous frame (a new interaction).
+  // Forget the previous frame (a new interaction) and any queued ones.
   void reset();
 
   const FlowCapOptions& options() const { return options_; }
 
  private:
-  void compute_flow(const cv::Mat& gray, const std::vector<RawPosition>& raw, const ParallelFor& parallel);
-
-  FlowCapOptions options_;
-  // The last flow magnitudes: one field over the whole frame, or one per feature region
-  // (roi_margin >= 0); each with the frame rectangle it covers.
+  // Flow magnitudes over one region of a frame: the whole frame, or one feature's region
+  // (roi_margin >= 0), with the frame rectangle it covers.
   struct FlowField {
     cv::Rect where;
     cv::Mat magnitude;
   };
+  // Throws what update() throws for this frame, given the frame before it (none: the first).
+  void check_frame(const cv::Mat& bgr, const std::vector<RawPosition>& raw, const cv::Size* before_size,
+                   const std::vector<RawPosition>* before_raw) const;
+  // Where flow is computed between a frame with `prev` and the next with `raw`.
+  std::vector<cv::Rect> flow_regions(const cv::Rect& frame, const std::vector<RawPosition>& prev,
+                                     const std::vector<RawPosition>& raw) const;
+  static double max_flow_in(const std::vector<FlowField>& fields, const cv::Rect& box);
+  // The corrected positions of a frame from its flow fields; advances prev_raw_ and prev_out_.
+  std::vector<Eigen::VectorXd> cap(const std::vector<FlowField>& fields, const std::vector<RawPosition>& raw);
+
+  FlowCapOptions options_;
+  // The last frame's flow fields.
   cv::Mat prev_gray_;
   std::vector<FlowField> flow_;
   std::vector<RawPosition> prev_raw_;
   std::vector<Eigen::VectorXd> prev_out_;
+  std::vector<cv::Mat> queue_bgr_;  // pushed, not yet drained
+  std::vector<std::vector<RawPosition>> queue_raw_;
 };
 
 // Dense Farneback flow (CV_32FC2) from prev to next (CV_8UC1 grey images).

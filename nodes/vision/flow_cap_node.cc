@@ -90,8 +90,8 @@ class FlowCapNode : public Node {
     if (!ctx.has("image") || !ctx.has("frames"))
       return node_error(ctx, std::string("input '") + (ctx.has("image") ? "frames" : "image") +
                                  "' has no packet at this timestamp (image and frames must come together)");
-    if (split_.ends_current(ctx)) flush(ctx);
     return data::guarded(ctx, "", [&]() -> Status {
+      if (split_.ends_current(ctx)) flush(ctx);
       const auto& table = ctx.input<data::Table>("frames");
       if (columns_.empty()) columns_ = parse_columns(table);
       if (table.values.rows() != 1) throw std::invalid_argument("frames: expected one row per packet");
@@ -104,21 +104,33 @@ class FlowCapNode : public Node {
                          int(table.values(0, f.bh)));
         raw.push_back(std::move(r));
       }
-      // The features' flow regions on the run's threads (the same bytes on any count).
-      const auto out = cap_->update(ctx.input<data::Image>("image").bgr, raw, on_run_threads(ctx));
+      // Frames wait in batches: their flow regions then go to the run's threads together (the
+      // same bytes on any count, and as frame by frame). A bad frame is refused here, at its time.
+      cap_->push(ctx.input<data::Image>("image").bgr, raw);
       split_.add_frame(ctx);
-      rows_.push_back(out);
+      if (cap_->queued() >= kBatch) run_batch(ctx);
       return {};
     });
   }
 
   Status close(Context& ctx) override {
-    if (split_.frames() > 0) flush(ctx);
-    return {};
+    if (split_.frames() == 0) return {};
+    return data::guarded(ctx, "", [&]() -> Status {
+      flush(ctx);
+      return {};
+    });
   }
 
  private:
+  // Frames per batch: enough regions to keep a few threads busy, and at most ~15 MB of frames held.
+  static constexpr std::size_t kBatch = 16;
+
+  void run_batch(Context& ctx) {
+    for (auto& out : cap_->drain(on_run_threads(ctx))) rows_.push_back(std::move(out));
+  }
+
   void flush(Context& ctx) {
+    run_batch(ctx);
     data::Track track;
     for (size_t f = 0; f < columns_.size(); ++f) {
       Eigen::MatrixXd m(Eigen::Index(rows_.size()), Eigen::Index(columns_[f].position.size()));

@@ -153,6 +153,60 @@ TEST_P(FlowCapWith, RegionsOnOtherThreadsGiveTheSameBytes) {
   EXPECT_GT(serial[serial.size() - 2], 1.0) << "the block moved: its region has flow";
 }
 
+TEST_P(FlowCapWith, ABatchGivesWhatFrameByFrameGives) {
+  // push() a whole interaction (a moving block, a still patch, an occlusion, a jump to cap), then
+  // drain() once on two threads, last task first: the same bits as update() frame by frame, with
+  // regions around the blobs and over the whole frame. A second batch goes on from the first.
+  const ParallelFor reversed_on_threads = [](std::size_t n, const std::function<void(std::size_t)>& body) {
+    std::vector<std::thread> threads;
+    for (std::size_t i = n; i-- > 0;) threads.emplace_back(body, i);
+    for (auto& t : threads) t.join();
+  };
+  auto raw_at = [](int t) {
+    const cv::Point at(60 + 5 * t, 100);
+    const Eigen::Vector2d jump = t == 5 ? Eigen::Vector2d(80, 0) : Eigen::Vector2d::Zero();
+    return std::vector<RawPosition>{
+        {Eigen::Vector2d(at.x, at.y) + jump, t == 3 ? cv::Rect() : cv::Rect(at.x - 25, at.y - 25, 51, 51)},
+        {Eigen::Vector2d(250, 180), cv::Rect(230, 160, 40, 40)}};
+  };
+  for (const int margin : {64, -1}) {
+    SCOPED_TRACE(margin);
+    FlowCap one(options(margin)), batch(options(margin));
+    std::vector<std::vector<Eigen::VectorXd>> expected, got;
+    for (int t = 0; t < 9; ++t) expected.push_back(one.update(frame({60 + 5 * t, 100}, false), raw_at(t)));
+    for (int t = 0; t < 9; ++t) {
+      batch.push(frame({60 + 5 * t, 100}, false), raw_at(t));
+      if (t == 5) {
+        EXPECT_EQ(batch.queued(), 6u);
+        for (auto& o : batch.drain(reversed_on_threads)) got.push_back(o);
+        EXPECT_EQ(batch.queued(), 0u);
+      }
+    }
+    for (auto& o : batch.drain(reversed_on_threads)) got.push_back(o);
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t t = 0; t < got.size(); ++t)
+      for (std::size_t f = 0; f < got[t].size(); ++f) EXPECT_EQ(got[t][f], expected[t][f]) << "frame " << t << ", feature " << f;
+    EXPECT_EQ(batch.max_flow_in(raw_at(8)[0].box), one.max_flow_in(raw_at(8)[0].box));
+    EXPECT_GT(one.max_flow_in(raw_at(8)[0].box), 1.0) << "the block moved: its region has flow";
+  }
+}
+
+TEST_P(FlowCapWith, PushRefusesABadFrameAsUpdateDoes) {
+  // The error comes at the frame that has it, not when the batch is drained.
+  FlowCap cap(options(64));
+  const std::vector<RawPosition> raw{{Eigen::Vector2d(100, 100), cv::Rect(75, 75, 51, 51)}};
+  cap.push(frame({100, 100}, false), raw);
+  cap.push(frame({104, 100}, false), raw);
+  EXPECT_THAT([&] { cap.push(cv::Mat(120, 160, CV_8UC3, cv::Scalar::all(0)), raw); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("size changed within an interaction")));
+  EXPECT_THAT([&] { cap.push(frame({108, 100}, false), {raw[0], raw[0]}); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("feature count changed")));
+  EXPECT_THAT([&] { cap.push(frame({108, 100}, false), {{Eigen::Vector3d(1, 2, 3), raw[0].box}}); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("dims of feature 0 changed")));
+  EXPECT_EQ(cap.queued(), 2u) << "a refused frame is not queued";
+  EXPECT_EQ(cap.drain().size(), 2u);
+}
+
 TEST_P(FlowCapWith, CapIsOneAndAHalfTimesTheLargestFlow) {
   // A position 100 px off is pulled back to exactly prev + 1.5 m along the jump.
   FlowCap cap(options());
