@@ -90,7 +90,8 @@ class FlowCap {
   // would for it) and queues it; drain() returns the queued frames' corrected positions, frame by
   // frame the same as update() on each. A frame's flow does not depend on the corrected
   // positions, so drain() gives every queued frame's regions to `parallel` at once (more work side
-  // by side than one frame's two or three regions); only the cap runs in order.
+  // by side than one frame's two or three regions); only the cap runs in order. push() holds the
+  // image (a cv::Mat header, not a copy) until drain(): the caller must not write to it meanwhile.
   void push(const cv::Mat& bgr, const std::vector<RawPosition>& raw);
   std::vector<std::vector<Eigen::VectorXd>> drain(const ParallelFor& parallel = serial_for);
   std::size_t queued() const { return queue_bgr_.size(); }
