@@ -120,7 +120,8 @@ void FlowCap::check_frame(const cv::Mat& bgr, const std::vector<RawPosition>& ra
                                 std::to_string(bgr.rows));
   if (!before_raw) return;
   if (bgr.size() != *before_size) throw std::invalid_argument("image: size changed within an interaction");
-  if (raw.size() != before_raw->size()) throw std::invalid_argument("positions: feature count changed within an interaction");
+  if (raw.size() != before_raw->size())
+    throw std::invalid_argument("positions: feature count changed within an interaction");
   for (size_t f = 0; f < raw.size(); ++f)
     if (raw[f].position.size() != (*before_raw)[f].position.size())
       throw std::invalid_argument("positions: dims of feature " + std::to_string(f) + " changed within an interaction");

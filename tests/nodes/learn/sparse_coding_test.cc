@@ -171,7 +171,8 @@ TEST(SparseCoding, DataSdScaleGivesTheSameCodesInAnyUnits) {
   const SparseCodingModel grey = train_sparse_coding(255.0 * rows, o);
   EXPECT_NEAR(grey.l1_weight, 255.0 * unit.l1_weight, 1e-9 * grey.l1_weight);
   EXPECT_LT((grey.bases - unit.bases).cwiseAbs().maxCoeff(), 1e-6);
-  EXPECT_LT((grey.weights - 255.0 * unit.weights).cwiseAbs().maxCoeff(), 1e-6 * 255.0 * unit.weights.cwiseAbs().maxCoeff());
+  EXPECT_LT((grey.weights - 255.0 * unit.weights).cwiseAbs().maxCoeff(),
+            1e-6 * 255.0 * unit.weights.cwiseAbs().maxCoeff());
   const auto zeros = [](const Eigen::MatrixXd& w) { return (w.array() == 0.0).count(); };
   EXPECT_GT(zeros(unit.weights), 0);
   EXPECT_EQ(zeros(grey.weights), zeros(unit.weights));

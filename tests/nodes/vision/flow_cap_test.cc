@@ -185,7 +185,8 @@ TEST_P(FlowCapWith, ABatchGivesWhatFrameByFrameGives) {
     for (auto& o : batch.drain(reversed_on_threads)) got.push_back(o);
     ASSERT_EQ(got.size(), expected.size());
     for (std::size_t t = 0; t < got.size(); ++t)
-      for (std::size_t f = 0; f < got[t].size(); ++f) EXPECT_EQ(got[t][f], expected[t][f]) << "frame " << t << ", feature " << f;
+      for (std::size_t f = 0; f < got[t].size(); ++f)
+        EXPECT_EQ(got[t][f], expected[t][f]) << "frame " << t << ", feature " << f;
     EXPECT_EQ(batch.max_flow_in(raw_at(8)[0].box), one.max_flow_in(raw_at(8)[0].box));
     EXPECT_GT(one.max_flow_in(raw_at(8)[0].box), 1.0) << "the block moved: its region has flow";
   }
@@ -193,16 +194,17 @@ TEST_P(FlowCapWith, ABatchGivesWhatFrameByFrameGives) {
 
 TEST_P(FlowCapWith, PushRefusesABadFrameAsUpdateDoes) {
   // The error comes at the frame that has it, not when the batch is drained.
+  using ::testing::HasSubstr, ::testing::ThrowsMessage;
   FlowCap cap(options(64));
   const std::vector<RawPosition> raw{{Eigen::Vector2d(100, 100), cv::Rect(75, 75, 51, 51)}};
   cap.push(frame({100, 100}, false), raw);
   cap.push(frame({104, 100}, false), raw);
   EXPECT_THAT([&] { cap.push(cv::Mat(120, 160, CV_8UC3, cv::Scalar::all(0)), raw); },
-              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("size changed within an interaction")));
+              ThrowsMessage<std::invalid_argument>(HasSubstr("size changed within an interaction")));
   EXPECT_THAT([&] { cap.push(frame({108, 100}, false), {raw[0], raw[0]}); },
-              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("feature count changed")));
+              ThrowsMessage<std::invalid_argument>(HasSubstr("feature count changed")));
   EXPECT_THAT([&] { cap.push(frame({108, 100}, false), {{Eigen::Vector3d(1, 2, 3), raw[0].box}}); },
-              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("dims of feature 0 changed")));
+              ThrowsMessage<std::invalid_argument>(HasSubstr("dims of feature 0 changed")));
   EXPECT_EQ(cap.queued(), 2u) << "a refused frame is not queued";
   EXPECT_EQ(cap.drain().size(), 2u);
 }
