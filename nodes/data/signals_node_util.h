@@ -262,10 +262,6 @@ struct LabelledRows {
   }
 };
 
-}  // namespace grounded::data
-
-namespace grounded::data {
-
 // The `unlabelled` param of the supervised nodes (learn.Knn, learn.SparseCoding).
 inline Contract with_unlabelled_param(Contract c) {
   return std::move(c.param_enum(

@@ -154,6 +154,8 @@ std::vector<Eigen::VectorXd> FlowCap::cap(const std::vector<FlowField>& fields, 
 
 std::vector<Eigen::VectorXd> FlowCap::update(const cv::Mat& bgr, const std::vector<RawPosition>& raw,
                                              const ParallelFor& parallel) {
+  // Frames pushed earlier would be drained here too and their outputs lost to the caller.
+  if (!queue_bgr_.empty()) throw std::logic_error("FlowCap::update: frames are queued; drain() them first");
   push(bgr, raw);
   return drain(parallel).back();
 }

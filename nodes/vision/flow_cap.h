@@ -92,6 +92,7 @@ class FlowCap {
   // positions, so drain() gives every queued frame's regions to `parallel` at once (more work side
   // by side than one frame's two or three regions); only the cap runs in order. push() holds the
   // image (a cv::Mat header, not a copy) until drain(): the caller must not write to it meanwhile.
+  // update() throws std::logic_error while frames are queued (it would drain them unseen).
   void push(const cv::Mat& bgr, const std::vector<RawPosition>& raw);
   std::vector<std::vector<Eigen::VectorXd>> drain(const ParallelFor& parallel = serial_for);
   std::size_t queued() const { return queue_bgr_.size(); }

@@ -422,6 +422,11 @@ void Robot::reset() {
     a->hand_.open();
     a->hand_.clear_assist_log();
     a->hand_.spread_target_ = 0;
+    // The fingers are put back open (angle 0): a trial's closing test must not see the last one's.
+    for (Hand::Finger& f : a->hand_.fingers_) {
+      f.inner_history.fill(0.0);
+      f.history_next = 0;
+    }
     a->target_ = a->reference_ = WamModel::ready_pose();
     a->reference_velocity_.setZero();
   }

@@ -18,9 +18,9 @@
 // Proprioception: one sample every 2 ms: time, joint positions, velocities and torques (the
 // motor's constraint torque about each axis, from ODE joint feedback) of every arm, plus the hand.
 #pragma once
-#include <array>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <vector>
 

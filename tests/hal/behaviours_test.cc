@@ -224,6 +224,12 @@ TEST(Behaviours, GraspObjectWithoutTheAssistReportsWhatTheFingersHold) {
     const GraspResult g = grasp_object(*t.robot, t.object_mark(), t.spec.top.x(), t.spec.height);
     EXPECT_EQ(g.grasped, t.object().z() > 0.10) << "seed " << seed << ": object at z " << t.object().z();
   }
+  // What friction does hold, the small block, is reported held.
+  for (std::uint64_t seed : {0, 1, 2}) {
+    Trial t("red_bucket", seed, /*assist=*/false);
+    EXPECT_TRUE(grasp_block(*t.robot, t.block_mark()).grasped) << "seed " << seed;
+    EXPECT_GT(t.block().z(), 0.2) << "seed " << seed;
+  }
 }
 
 // Same seeds, same calls: the same world, bit for bit, after a whole behaviour sequence.

@@ -206,6 +206,8 @@ TEST_P(FlowCapWith, PushRefusesABadFrameAsUpdateDoes) {
   EXPECT_THAT([&] { cap.push(frame({108, 100}, false), {{Eigen::Vector3d(1, 2, 3), raw[0].box}}); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("dims of feature 0 changed")));
   EXPECT_EQ(cap.queued(), 2u) << "a refused frame is not queued";
+  EXPECT_THROW(cap.update(frame({108, 100}, false), raw), std::logic_error) << "update() would drain them unseen";
+  EXPECT_EQ(cap.queued(), 2u);
   EXPECT_EQ(cap.drain().size(), 2u);
 }
 

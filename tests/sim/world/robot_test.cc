@@ -223,3 +223,24 @@ TEST(Robot, TwoArmsOnTheTorsoGiveTwentyEightProprioceptiveValues) {
 
 }  // namespace
 }  // namespace grounded::sim
+
+namespace grounded::sim {
+namespace {
+
+// Hand::finger_closing compares each inner joint with its angle 100 ms ago. Robot::reset puts the
+// fingers back open, and the next trial must not compare with the last one's closed fingers: a
+// hand closing on nothing right after a reset is seen closing within that window.
+TEST(Robot, FingersClosingAfterAResetAreSeenClosing) {
+  World w;
+  Hand& hand = w.robot().arm(0).hand();
+  hand.close();
+  w.step_for(3.0);  // closed on nothing, at the stops
+  for (int k = 0; k < 3; ++k) EXPECT_FALSE(hand.finger_closing(k)) << "finger " << k << " at its stop";
+  w.robot().reset();
+  hand.close();
+  w.step_for(0.08);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(hand.finger_closing(k)) << "finger " << k << " closing after the reset";
+}
+
+}  // namespace
+}  // namespace grounded::sim
