@@ -33,11 +33,13 @@ void Arm::move_joints(const Eigen::VectorXd& q, double max_speed) {
   do_move_joints(q, max_speed);
 }
 
-Eigen::VectorXd Arm::solve_checked(const Eigen::Isometry3d& target, const std::string& what) const {
+Eigen::VectorXd Arm::solve_checked(const Eigen::Isometry3d& target, const std::string& what,
+                                   const Eigen::VectorXd* posture) const {
   const Eigen::Vector3d p = target.translation();
   if (!p.allFinite() || !target.linear().allFinite())
     throw std::invalid_argument(what + ": target is not finite");
-  const std::optional<Eigen::VectorXd> q = inverse_kinematics(target);
+  if (posture) checker_.check_positions(*posture, what + " posture");
+  const std::optional<Eigen::VectorXd> q = inverse_kinematics(target, posture);
   if (!q) {
     std::ostringstream s;
     s << what << ": target (" << p.x() << ", " << p.y() << ", " << p.z() << ") m is unreachable";
@@ -49,13 +51,25 @@ Eigen::VectorXd Arm::solve_checked(const Eigen::Isometry3d& target, const std::s
 
 bool Arm::reachable(const Eigen::Isometry3d& target) const {
   if (!target.translation().allFinite() || !target.linear().allFinite()) return false;
-  const std::optional<Eigen::VectorXd> q = inverse_kinematics(target);
+  const std::optional<Eigen::VectorXd> q = inverse_kinematics(target, nullptr);
+  return q && checker_.within_positions(*q);
+}
+
+bool Arm::reachable(const Eigen::Isometry3d& target, const Eigen::VectorXd& posture) const {
+  checker_.check_positions(posture, "Arm::reachable posture");
+  if (!target.translation().allFinite() || !target.linear().allFinite()) return false;
+  const std::optional<Eigen::VectorXd> q = inverse_kinematics(target, &posture);
   return q && checker_.within_positions(*q);
 }
 
 void Arm::move_cartesian(const Eigen::Isometry3d& target, double max_speed) {
   checker_.check_speed(max_speed, "Arm::move_cartesian");
   do_move_joints(solve_checked(target, "Arm::move_cartesian"), max_speed);
+}
+
+void Arm::move_cartesian(const Eigen::Isometry3d& target, double max_speed, const Eigen::VectorXd& posture) {
+  checker_.check_speed(max_speed, "Arm::move_cartesian");
+  do_move_joints(solve_checked(target, "Arm::move_cartesian", &posture), max_speed);
 }
 
 void Arm::move_linear(const Eigen::Isometry3d& target, double duration_s) {

@@ -44,6 +44,10 @@ class Arm {
   // Whether the grasp point can be put at `target`: inverse kinematics finds joints within the
   // position limits. Commands nothing.
   bool reachable(const Eigen::Isometry3d& target) const;
+  // As reachable(target), with the inverse kinematics started from `posture` (joint positions,
+  // within the limits) instead of from where the arm is going: of a redundant arm's solutions,
+  // the one found nearest `posture`.
+  bool reachable(const Eigen::Isometry3d& target, const Eigen::VectorXd& posture) const;
   // Whether the last joint or Cartesian move has arrived (every joint within `tolerance` rad).
   virtual bool at_target(double tolerance = 0.01) const = 0;
 
@@ -53,6 +57,12 @@ class Arm {
   // Cartesian move of the grasp point: inverse kinematics to the target (unreachable: throws
   // std::invalid_argument naming the target), then move_joints to the solution.
   void move_cartesian(const Eigen::Isometry3d& target, double max_speed = 1.0);
+  // As move_cartesian, with the inverse kinematics started from `posture` (joint positions within
+  // the limits; else std::invalid_argument): the 7-DOF arm reaches most poses with a family of
+  // elbow and wrist configurations, and which one the arm is in decides what the next motions can
+  // do (a turn that one configuration makes smoothly runs another into a joint limit). A behaviour
+  // that needs one configuration asks for it here, whatever the arm did before.
+  void move_cartesian(const Eigen::Isometry3d& target, double max_speed, const Eigen::VectorXd& posture);
   // Straight-line Cartesian move of the grasp point over duration_s. The end configuration is
   // solved and checked as move_cartesian, and so is the mean joint speed |q_end - q_now| / duration.
   void move_linear(const Eigen::Isometry3d& target, double duration_s);
@@ -61,14 +71,17 @@ class Arm {
   void command_torques(const Eigen::VectorXd& tau);
 
  protected:
-  // Binding hooks: called only with checked commands.
-  virtual std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target) const = 0;
+  // Binding hooks: called only with checked commands. The IK starts from `posture` when given
+  // (checked against the limits), else from the joint target (where the arm is going).
+  virtual std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target,
+                                                            const Eigen::VectorXd* posture) const = 0;
   virtual void do_move_joints(const Eigen::VectorXd& q, double max_speed) = 0;
   virtual void do_move_linear(const Eigen::Isometry3d& target, double duration_s) = 0;
   virtual void do_command_torques(const Eigen::VectorXd& tau) = 0;
 
  private:
-  Eigen::VectorXd solve_checked(const Eigen::Isometry3d& target, const std::string& what) const;
+  Eigen::VectorXd solve_checked(const Eigen::Isometry3d& target, const std::string& what,
+                                const Eigen::VectorXd* posture = nullptr) const;
   LimitChecker checker_;
 };
 

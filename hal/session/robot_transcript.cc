@@ -50,6 +50,10 @@ Values concat(Values a, const Values& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }
+// SolveTarget's arguments: the target, then the posture the IK starts from when one was given.
+Values solve_args(const Eigen::Isometry3d& target, const Eigen::VectorXd* posture) {
+  return posture ? concat(pose_values(target), vec(*posture)) : pose_values(target);
+}
 Values seed_args(std::uint64_t seed) { return {double(seed >> 32), double(seed & 0xffffffffu)}; }
 std::uint64_t seed_of(const Values& v) {
   return v.size() < 2 ? 0 : (std::uint64_t(v[0]) << 32) | std::uint64_t(v[1]);
@@ -99,9 +103,10 @@ class RecordingArm final : public Arm {
   }
 
  protected:
-  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target) const override {
-    auto q = (inner_.*(&ArmHooks::inverse_kinematics))(target);
-    rec_.add(RobotEventKind::SolveTarget, pose_values(target), q ? vec(*q) : Values{});
+  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target,
+                                                    const Eigen::VectorXd* posture) const override {
+    auto q = (inner_.*(&ArmHooks::inverse_kinematics))(target, posture);
+    rec_.add(RobotEventKind::SolveTarget, solve_args(target, posture), q ? vec(*q) : Values{});
     return q;
   }
   void do_move_joints(const Eigen::VectorXd& q, double max_speed) override {
@@ -262,6 +267,7 @@ std::string arg_name(RobotEventKind kind, std::size_t i, std::size_t n) {
     case RobotEventKind::SolveTarget:
     case RobotEventKind::MoveLinear:
       if (kind == RobotEventKind::MoveLinear && i == 12) return "duration_s";
+      if (kind == RobotEventKind::SolveTarget && i >= 12) return "posture" + std::to_string(i - 11);
       return i < 3 ? pose[i] : "target.R[" + std::to_string((i - 3) % 3) + "," + std::to_string((i - 3) / 3) + "]";
     case RobotEventKind::Torques: return "tau" + std::to_string(i + 1);
     case RobotEventKind::HandGrasp: return "force_limit_n";
@@ -403,8 +409,9 @@ class ReplayArm final : public Arm {
   }
 
  protected:
-  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target) const override {
-    const Values& a = r_.expect(RobotEventKind::SolveTarget, pose_values(target)).answer;
+  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target,
+                                                    const Eigen::VectorXd* posture) const override {
+    const Values& a = r_.expect(RobotEventKind::SolveTarget, solve_args(target, posture)).answer;
     if (a.empty()) return std::nullopt;
     return vec(a, 0, a.size());
   }

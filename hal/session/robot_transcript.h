@@ -43,7 +43,8 @@ enum class RobotEventKind : std::uint8_t {
   ReplaceBlock = 3,     // no args
   Wait = 4,             // args [ns]; answer [now_ns after]
   MoveJoints = 5,       // args [q..., max_speed]
-  SolveTarget = 6,      // a Cartesian target solved by the binding's IK: args [x, y, z, R (9, column-major)];
+  SolveTarget = 6,      // a Cartesian target solved by the binding's IK: args [x, y, z, R (9, column-major)],
+                        // then the posture the IK starts from when one was asked for [q...];
                         // answer [q...] (empty: unreachable)
   MoveLinear = 7,       // args [x, y, z, R (9), duration_s]
   Torques = 8,          // args [tau...]

@@ -38,9 +38,11 @@ class SimRobot::SimArm : public Arm {
   bool at_target(double tolerance) const override { return !arm_.moving_linear() && arm_.at_target(tolerance); }
 
  protected:
-  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target) const override {
+  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target,
+                                                    const Eigen::VectorXd* posture) const override {
     // Seeded by the joint targets (where the arm is going), as the sim's own Cartesian moves are.
-    const kinematics::IkSolution s = kinematics_.inverse(arm_.world_from_base().inverse() * target, arm_.joint_targets());
+    const Eigen::VectorXd seed = posture ? *posture : Eigen::VectorXd(arm_.joint_targets());
+    const kinematics::IkSolution s = kinematics_.inverse(arm_.world_from_base().inverse() * target, seed);
     if (!s.reached) return std::nullopt;
     return s.q;
   }

@@ -118,9 +118,11 @@ class WamRobot::WamArm : public Arm {
   }
 
  protected:
-  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target) const override {
+  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& target,
+                                                    const Eigen::VectorXd* posture) const override {
     // Seeded by the driver's joint target (where the arm is going), within the driver's limits.
-    const kinematics::IkSolution s = kinematics_.inverse(base_target(target), robot_.snapshot().target);
+    const Eigen::VectorXd seed = posture ? *posture : Eigen::VectorXd(robot_.snapshot().target);
+    const kinematics::IkSolution s = kinematics_.inverse(base_target(target), seed);
     if (!s.reached) return std::nullopt;
     return s.q;
   }

@@ -88,12 +88,16 @@ class RecordingArm : public Arm {
   RecordingArm() : Arm(two_joints()) {}
   int calls = 0;
   std::optional<Eigen::VectorXd> ik;
+  mutable std::optional<Eigen::VectorXd> posture;  // what the last IK call started from
   JointState joint_state() const override { return {0, Eigen::Vector2d(0, 1), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()}; }
   Eigen::Isometry3d grasp_pose() const override { return Eigen::Isometry3d::Identity(); }
   bool at_target(double) const override { return true; }
 
  protected:
-  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d&) const override { return ik; }
+  std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d&, const Eigen::VectorXd* p) const override {
+    posture = p ? std::optional<Eigen::VectorXd>(*p) : std::nullopt;
+    return ik;
+  }
   void do_move_joints(const Eigen::VectorXd&, double) override { ++calls; }
   void do_move_linear(const Eigen::Isometry3d&, double) override { ++calls; }
   void do_command_torques(const Eigen::VectorXd&) override { ++calls; }
@@ -119,6 +123,28 @@ TEST(Arm, RefusedCommandsNeverReachTheBinding) {
   arm.move_joints(Eigen::Vector2d(0.5, 1.0), 0.5);
   arm.command_torques(Eigen::Vector2d(-10, 5));
   EXPECT_EQ(arm.calls, 3);
+}
+
+// A Cartesian move from a posture: the posture is checked like a joint command and reaches the
+// binding's IK; without one the IK gets none (it starts from the joint target).
+TEST(Arm, ACartesianMoveFromAPostureChecksThePostureAndHandsItToTheIk) {
+  RecordingArm arm;
+  const Eigen::Isometry3d target(Eigen::Translation3d(0.3, -0.2, 0.9));
+  arm.ik = Eigen::VectorXd(Eigen::Vector2d(0.2, 1.0));
+  const std::string outside = message_of([&] { arm.move_cartesian(target, 0.4, Eigen::Vector2d(0.0, 2.5)); });
+  EXPECT_NE(outside.find("Arm::move_cartesian posture: joint 2 (elbow) position 2.5"), std::string::npos) << outside;
+  EXPECT_THROW(arm.move_cartesian(target, 0.4, Eigen::Vector3d(0.0, 1.0, 0.0)), std::invalid_argument);  // 3 for 2 joints
+  EXPECT_THROW((void)arm.reachable(target, Eigen::Vector2d(0.0, 2.5)), std::invalid_argument);
+  EXPECT_FALSE(arm.posture.has_value());
+  EXPECT_EQ(arm.calls, 0);
+  arm.move_cartesian(target, 0.4, Eigen::Vector2d(0.1, 0.7));
+  ASSERT_TRUE(arm.posture.has_value());
+  EXPECT_EQ(*arm.posture, Eigen::VectorXd(Eigen::Vector2d(0.1, 0.7)));
+  EXPECT_TRUE(arm.reachable(target, Eigen::Vector2d(0.3, 0.2)));
+  EXPECT_EQ(*arm.posture, Eigen::VectorXd(Eigen::Vector2d(0.3, 0.2)));
+  arm.move_cartesian(target, 0.4);
+  EXPECT_FALSE(arm.posture.has_value());
+  EXPECT_EQ(arm.calls, 2);
 }
 
 class RecordingHand : public Hand {

@@ -4,7 +4,11 @@
 // changed behaviour option is the first divergence, named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "hal/session/robot_transcript.h"
+#include "hal/session/session_binding.h"
 #include "hal/session/session.h"
 
 namespace grounded::hal {
@@ -100,6 +104,40 @@ TEST(ReplayBinding, AChangedBehaviourOptionIsTheFirstDivergence) {
     EXPECT_EQ(d.details().recorded.object, "red_bucket");
     EXPECT_EQ(d.details().field, "target.z");
     EXPECT_NE(std::string(d.what()).find("solve_target target.z: recorded 0.3"), std::string::npos) << d.what();
+  }
+}
+
+// A Cartesian move from a posture is recorded with its posture (after the target's 12 values), and
+// a replay that asks from another posture diverges there, naming the joint.
+TEST(ReplayBinding, ThePostureOfACartesianMoveIsRecordedAndCompared) {
+  SessionBindingSettings settings;
+  settings.sensor_noise = false;
+  settings.zcam = settings.head_cameras = false;
+  RobotTranscript transcript;
+  auto recording = make_recording_binding(make_session_binding("sim", settings), &transcript);
+  Arm& arm = recording->robot().arm();
+  const Eigen::Isometry3d target = palm_down_at(Eigen::Vector3d(0.55, -0.35, 0.35), -M_PI / 2);
+  Eigen::VectorXd posture(7);
+  posture << -0.80, 0.78, 0.78, 1.87, -0.74, 0.83, -2.72;
+  arm.move_cartesian(target, 1.0, posture);
+  const auto solved = std::find_if(transcript.events.begin(), transcript.events.end(),
+                                   [](const RobotEvent& e) { return e.kind == RobotEventKind::SolveTarget; });
+  ASSERT_NE(solved, transcript.events.end());
+  ASSERT_EQ(solved->args.size(), 12u + 7u);
+  EXPECT_EQ(solved->args[12 + 3], 1.87);
+
+  RobotTranscript same_context, other_context;
+  auto same = make_replay_binding(transcript.events, {}, &same_context);
+  same->robot().arm().move_cartesian(target, 1.0, posture);
+  finish_replay(*same);
+  auto other = make_replay_binding(transcript.events, {}, &other_context);
+  Eigen::VectorXd moved = posture;
+  moved[3] = 1.5;
+  try {
+    other->robot().arm().move_cartesian(target, 1.0, moved);
+    FAIL() << "no divergence";
+  } catch (const ReplayDivergence& d) {
+    EXPECT_EQ(d.details().field, "posture4");
   }
 }
 

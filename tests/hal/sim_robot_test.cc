@@ -54,6 +54,34 @@ TEST(SimRobot, ClockStepsTheWorldAndSensorsArriveTimestamped) {
   EXPECT_THROW(robot.wait(-1), std::invalid_argument);
 }
 
+// The 7-DOF arm holds one palm-down grasp pose in two configurations, A and B, that the object
+// behaviours' moves end in by turns (docs/reproducing.md, the flip). A Cartesian move from a
+// posture reaches the pose in that posture's configuration, whatever the arm did before.
+TEST(SimRobot, ACartesianMoveFromAPostureEndsInThatPosturesConfiguration) {
+  sim::World world;
+  SimRobot robot(world, physics_only());
+  Eigen::VectorXd a(7), b(7);
+  a << -0.80, 0.78, 0.78, 1.87, -0.74, 0.83, -2.72;  // J1 and J3 as the probe's posture A
+  b << -0.01, 0.82, -0.66, 1.91, -2.36, -0.68, -1.11;  // and B
+  robot.arm().move_joints(a, 1.0);
+  robot.wait(5.0);
+  ASSERT_TRUE(robot.arm().at_target(0.01));
+  const Eigen::Isometry3d target = robot.arm().grasp_pose();
+  for (const Eigen::VectorXd* posture : {&b, &a}) {
+    robot.arm().move_cartesian(target, 1.0, *posture);
+    robot.wait(6.0);
+    const Eigen::VectorXd q = robot.arm().joint_state().q;
+    EXPECT_LT((q - *posture).norm(), (q - (posture == &a ? b : a)).norm()) << "ended nearer the other posture";
+    EXPECT_NEAR(q[0], (*posture)[0], 0.3);
+    EXPECT_LT((robot.arm().grasp_pose().translation() - target.translation()).norm(), 0.01);
+    EXPECT_GT((robot.arm().grasp_pose().linear().col(2)).dot(target.linear().col(2)), std::cos(0.05));
+  }
+  // Without a posture the IK starts from where the arm is going: it stays in A.
+  robot.arm().move_cartesian(target, 1.0);
+  robot.wait(1.0);
+  EXPECT_NEAR(robot.arm().joint_state().q[0], a[0], 0.05);
+}
+
 TEST(SimRobot, OutOfLimitCommandsAreRefusedAndTheArmStaysPut) {
   sim::World world;
   SimRobot robot(world, physics_only());
