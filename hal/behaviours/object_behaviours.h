@@ -29,6 +29,12 @@ struct GraspObjectOptions {
   double lift = 0.15;            // m: straight up after closing
   double approach_s = 2.5, descend_s = 2.0, close_s = 1.0, lift_s = 2.0;
   double force_limit_n = 20.0;
+  // The WAM posture the reach's IK starts from (rad, J1-J7; empty: from wherever the arm is
+  // going). The arm holds the carry pose in two elbow/wrist families; the descent, lift, move and
+  // shake keep the family the reach chose, and only this one lets the flip turn the object over
+  // (from the other, J2 meets its limit part way). Seeded by the previous behaviour, the reach
+  // fell in either, 9 and 11 of 20 objects (docs/reproducing.md, the flip).
+  Eigen::VectorXd reach_posture = (Eigen::VectorXd(7) << -0.8, 0.75, 0.8, 1.85, -0.7, 0.85, -2.7).finished();
 };
 // object_xy: centre; top_width_m: the upper end's width along y, the closing direction (rim
 // diameter, or a rectangular object's y side: hal::grasp_width); height_m: rim height.
@@ -63,15 +69,32 @@ struct ShakeOptions {
 };
 BehaviourSpan shake(Robot& robot, const ShakeOptions& options = {});
 
+// The flip turns the grasp frame by `turn` about the world's x axis (the axis away from the
+// robot), its right side down: the rim-held object swings out to the right of the grasp and ends
+// with its opening down, so a block inside falls out onto the table (thesis §5.3), and the
+// object hangs from the grasp (its centre level with it or below), so that the drop lets it fall.
+// The grasp point moves `shift_left` to the left on the way, which keeps the swung-out object
+// over the table. The path is planned before the arm moves: `steps` poses, each solved from the
+// one before, so the arm stays in one elbow/wrist family; a step that would move a joint by more
+// than max_step_rad (the IK jumped branch, or the turn is not reachable) ends the turn at the
+// step before, rather than fling the object.
 struct FlipOptions {
-  double duration_s = 2.0;   // thesis ch5: 2 s
-  double wrist_twist = M_PI / 2;  // rad added to J7
-  double wrist_pitch = -1.2;      // rad added to J6: fingers turned sideways, the opening down
+  double duration_s = 2.0;       // thesis ch5: 2 s
+  double turn = 3 * M_PI / 4;    // rad: 135 degrees, the opening 45 degrees below horizontal
+  double shift_left = 0.25;      // m towards world +y, over the turn
+  int steps = 12;
+  double max_step_rad = 0.5;
 };
 BehaviourSpan flip(Robot& robot, const FlipOptions& options = {});
 
+// The drop opens the hand, waits open_s, then backs the hand away along its palm normal by
+// back_off (a joint move, when reachable within the velocity limits), which pulls the fingers
+// out of a rim they would otherwise stay hooked in.
 struct DropObjectOptions {
   double duration_s = 1.0;  // thesis ch5: 1 s
+  double open_s = 0.2;
+  double back_off = 0.12;   // m
+  double back_off_s = 0.4;
 };
 BehaviourSpan drop_object(Robot& robot, const DropObjectOptions& options = {});
 

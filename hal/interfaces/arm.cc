@@ -56,10 +56,15 @@ bool Arm::reachable(const Eigen::Isometry3d& target) const {
 }
 
 bool Arm::reachable(const Eigen::Isometry3d& target, const Eigen::VectorXd& posture) const {
+  return solve(target, posture).has_value();
+}
+
+std::optional<Eigen::VectorXd> Arm::solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& posture) const {
   checker_.check_positions(posture, "Arm::reachable posture");
-  if (!target.translation().allFinite() || !target.linear().allFinite()) return false;
-  const std::optional<Eigen::VectorXd> q = inverse_kinematics(target, &posture);
-  return q && checker_.within_positions(*q);
+  if (!target.translation().allFinite() || !target.linear().allFinite()) return std::nullopt;
+  std::optional<Eigen::VectorXd> q = inverse_kinematics(target, &posture);
+  if (q && !checker_.within_positions(*q)) q.reset();
+  return q;
 }
 
 void Arm::move_cartesian(const Eigen::Isometry3d& target, double max_speed) {

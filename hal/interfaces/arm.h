@@ -48,6 +48,9 @@ class Arm {
   // within the limits) instead of from where the arm is going: of a redundant arm's solutions,
   // the one found nearest `posture`.
   bool reachable(const Eigen::Isometry3d& target, const Eigen::VectorXd& posture) const;
+  // The joint positions reachable(target, posture) found (within the limits), or none. Commands
+  // nothing: a behaviour plans a path of poses with it, each solved from the one before.
+  std::optional<Eigen::VectorXd> solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& posture) const;
   // Whether the last joint or Cartesian move has arrived (every joint within `tolerance` rad).
   virtual bool at_target(double tolerance = 0.01) const = 0;
 

@@ -37,8 +37,10 @@ const std::vector<Field>& fields() {
       GROUNDED_FIELD(shake, duration_s),            GROUNDED_FIELD(shake, frequency_hz),
       GROUNDED_FIELD(shake, shoulder_amplitude),    GROUNDED_FIELD(shake, wrist_amplitude),
       GROUNDED_FIELD(shake, command_period_s),      GROUNDED_FIELD(flip, duration_s),
-      GROUNDED_FIELD(flip, wrist_twist),            GROUNDED_FIELD(flip, wrist_pitch),
-      GROUNDED_FIELD(drop_object, duration_s),      Field{"wave.times", nullptr},
+      GROUNDED_FIELD(flip, turn),                   GROUNDED_FIELD(flip, shift_left),
+      GROUNDED_FIELD(flip, max_step_rad),
+      GROUNDED_FIELD(drop_object, duration_s),      GROUNDED_FIELD(drop_object, open_s),
+      GROUNDED_FIELD(drop_object, back_off),        GROUNDED_FIELD(drop_object, back_off_s),      Field{"wave.times", nullptr},
       GROUNDED_FIELD(wave, period_s),               GROUNDED_FIELD(wave, shoulder_amplitude),
       GROUNDED_FIELD(wave, command_period_s),
   };

@@ -186,13 +186,30 @@ TEST(Behaviours, GraspObjectMoveShakeFlipAndDropObject) {
   const Eigen::Matrix3d upright = t.world.pose(t.experimenter.object_id()).linear();
   flip(*t.robot);
   const Eigen::Matrix3d flipped = t.world.pose(t.experimenter.object_id()).linear();
-  // The bucket's axis turned by a large angle.
+  // The bucket's axis turned by a large angle, its opening now facing down.
   EXPECT_LT(upright.col(2).dot(flipped.col(2)), std::cos(0.8));
+  EXPECT_LT(flipped.col(2).z(), -0.5);
   const double held_z = t.object().z();
   const BehaviourSpan d = drop_object(*t.robot);
   EXPECT_EQ(d.end_ns - d.start_ns, 1'000'000'000);
   EXPECT_FALSE(t.robot->hand().grasp_succeeded());
   EXPECT_LT(t.object().z(), held_z - 0.05) << "not dropped";
+}
+
+// A flip whose path the arm cannot follow (here every step moves a joint by more than the 1 mrad
+// allowed) turns no further than the last step it could take, here none, and still lasts its
+// 2 s; options that make no path are refused.
+TEST(Behaviours, AFlipStopsWhereItsPathEnds) {
+  Trial t("red_bucket", 5, /*assist=*/true);
+  ASSERT_TRUE(grasp_object(*t.robot, t.object_mark(), t.spec.top.x(), t.spec.height).grasped);
+  const Eigen::VectorXd before = t.robot->arm().joint_state().q;
+  FlipOptions o;
+  o.max_step_rad = 1e-3;
+  const BehaviourSpan s = flip(*t.robot, o);
+  EXPECT_EQ(s.end_ns - s.start_ns, 2'000'000'000);
+  EXPECT_LT((t.robot->arm().joint_state().q - before).cwiseAbs().maxCoeff(), 0.02);
+  EXPECT_THROW(flip(*t.robot, FlipOptions{.steps = 0}), std::invalid_argument);
+  EXPECT_THROW(drop_object(*t.robot, DropObjectOptions{.duration_s = 0.5}), std::invalid_argument);  // 0.2 + 0.4 > 0.5
 }
 
 // The grasp-success report agrees with the ground truth: a held object, upright and flipped (the

@@ -4,7 +4,9 @@
 // and hal::grasp_width (the experimenter's measures).
 //   - The training sets (ch4, ch5, ch6): chapter 5's trial (grasp the block, position the hand
 //     over the object's centre, drop the block, grasp the object, move it right, shake, flip,
-//     drop it); an upright container takes the block in, a flipped one does not.
+//     drop it); an upright container takes the block in, a flipped one does not; the flip turns
+//     the object over by more than 110 degrees and tips out a block that was inside; the dropped
+//     object comes to rest on the table (ch5 and ch6, the sets a protocol drops).
 //   - The novel sets, which the protocols only look at: the object behaviours alone. (Dropped
 //     from 42 cm the block bounces out of the shallow ceramic bowl, and a block left on a flipped
 //     storage box or paint can is in the fingers' way; neither happens in a shipped protocol.)
@@ -33,6 +35,8 @@ struct Outcome {
   bool grasped = false;
   double lifted_z = 0, after_move_dy = 0, after_shake_z = 0, turned_deg = 0, held_z = 0, dropped_z = 0;
   bool released = false;
+  Eigen::Vector3d settled = Eigen::Vector3d::Zero();
+  bool block_inside_before_flip = false, block_inside_after_flip = false, on_table_after_drop = false;
 };
 
 Outcome run_behaviours(const sim::ObjectSpec& spec, bool with_block, std::uint64_t seed) {
@@ -60,12 +64,19 @@ Outcome run_behaviours(const sim::ObjectSpec& spec, bool with_block, std::uint64
   shake(robot);
   o.after_shake_z = object().translation().z();
   const Eigen::Vector3d axis_before = object().linear().col(2);
+  o.block_inside_before_flip = t.world.block_inside(t.experimenter.object_id(), t.experimenter.block_id());
   flip(robot);
+  o.block_inside_after_flip = t.world.block_inside(t.experimenter.object_id(), t.experimenter.block_id());
   o.turned_deg = std::acos(std::clamp(axis_before.dot(object().linear().col(2)), -1.0, 1.0)) * 180 / M_PI;
   o.held_z = object().translation().z();
   drop_object(robot);
   o.released = !robot.hand().grasp_succeeded();
   o.dropped_z = object().translation().z();
+  robot.wait(1.0);  // landed and settled: on the table top, inside its extent (the sim has no floor)
+  const Eigen::Vector3d at = o.settled = object().translation();
+  const sim::TableConfig& table = t.world.config().table;
+  o.on_table_after_drop = at.z() > -0.02 && std::abs(at.x() - table.centre.x()) < 0.5 * table.size.x() &&
+                          std::abs(at.y() - table.centre.y()) < 0.5 * table.size.y();
   return o;
 }
 
@@ -82,6 +93,11 @@ Eigen::Vector2d push_object(const sim::ObjectSpec& spec, PushDirection direction
 struct SetCase {
   const char* set;
   bool with_block;  // chapter 5's whole trial (training sets) or the object behaviours (novel sets)
+  // Whether the dropped object must come to rest on the table: the sets that chapters 5 and 6
+  // grasp and drop. Of the others, which no protocol grasps, the 30 cm flipped big buckets of
+  // chapter 4 and the flipped yellow pail come to rest on the table's right edge (centre 1-2 cm
+  // past it) or against the robot: a wide object swings out further to the right in the flip.
+  bool lands_on_table;
 };
 
 class EveryShippedObject : public testing::TestWithParam<SetCase> {};
@@ -109,9 +125,12 @@ TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlip
     EXPECT_GT(o.lifted_z, 0.10) << spec.name << " was not lifted";
     EXPECT_NEAR(o.after_move_dy, -0.20, 0.03) << spec.name << " did not move 20 cm right with the hand";
     EXPECT_GT(o.after_shake_z, 0.10) << spec.name << " fell during the shake";
-    EXPECT_GT(o.turned_deg, 45.0) << spec.name << " was not turned over by the flip";
+    EXPECT_GT(o.turned_deg, 110.0) << spec.name << " was not turned over by the flip";
+    if (o.block_inside_before_flip)
+      EXPECT_FALSE(o.block_inside_after_flip) << spec.name << ": the flip did not tip the block out";
     EXPECT_TRUE(o.released) << spec.name << ": the hand still reports a grasp after drop_object";
     EXPECT_LT(o.dropped_z, o.held_z - 0.05) << spec.name << " was not let go";
+    if (GetParam().lands_on_table) EXPECT_TRUE(o.on_table_after_drop) << spec.name << " did not land on the table: at " << o.settled.transpose();
     ++count;
   }
   EXPECT_GT(count, 0);
@@ -134,8 +153,9 @@ TEST(EveryChapter4Object, IsPushedTenCentimetres) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sets, EveryShippedObject,
-                         testing::Values(SetCase{"ch4", true}, SetCase{"ch5", true}, SetCase{"ch6", true},
-                                         SetCase{"ch4_novel", false}, SetCase{"ch5_novel", false}),
+                         testing::Values(SetCase{"ch4", true, false}, SetCase{"ch5", true, true},
+                                         SetCase{"ch6", true, true}, SetCase{"ch4_novel", false, false},
+                                         SetCase{"ch5_novel", false, false}),
                          [](const testing::TestParamInfo<SetCase>& info) { return std::string(info.param.set); });
 
 }  // namespace
