@@ -10,15 +10,14 @@
 // velocity servo, the WAM's 500 Hz joint PD through the bus, so contacts differ in detail):
 //   - the same interactions in the same order; each one's duration within one driver cycle
 //     (2 ms) of sim's, its RGB-D frames within one frame, its audio within 1 % of its span;
-//   - while the hand holds the object (drop block .. shake): at the end of each behaviour the
-//     same block outcome (inside / outside / off the table) as on sim and the object within
-//     kHeldObjectTolerance of sim's; the object at the end of the shake is the trial's last pose
-//     compared;
-//   - flip and drop object are run and recorded but not compared: what the wrist's turn does to
-//     the object depends on which of the 7-DOF arm's redundant postures (elbow and wrist branch)
-//     the IK's straight-line moves ended in, and the sim binding's own IK ends in either one
-//     with the seed (seeds 1-4 of this trial: sim in branch A three times and B once, wam:emulated
-//     in B every time; B throws the block off the table, A keeps it in the bucket). docs/hal.md;
+//   - while the hand holds the object (drop block .. flip): at the end of each behaviour the
+//     same block outcome (inside / outside / off the table) as on sim (after the flip: tipped
+//     out) and the object within kHeldObjectTolerance of sim's; the object at the end of the flip
+//     is the trial's last pose compared. Both reach in the posture family reach_object asks for;
+//     before it did, the IK's own choice of family differed between the bindings and the flip's
+//     outcome with it (docs/hal.md);
+//   - drop object is run and recorded but not compared: where a released object falls and rolls
+//     is a matter of contact detail;
 //   - no torque frame beyond a puck or joint limit over the whole session; no driver fault.
 // The seed is one whose drop lands the block inside on sim, so that "still inside" is tested.
 #include <gtest/gtest.h>
@@ -37,7 +36,8 @@ namespace {
 
 constexpr std::uint64_t kSeed = 3;
 constexpr std::int64_t kDurationTolerance = 2'000'000;  // ns: one driver cycle
-// m. Measured: 0.1 cm after grasp object and move right, 3.7 cm after the shake (the held bucket
+// m. Measured: 0.2 cm after grasp object and move right, 3.5 cm after the shake and 3.4 cm after
+// the flip (the held bucket
 // slides in the hand while it swings: 2.6 cm along -y on sim, 1.8 cm along +x on wam). It was 1.7
 // cm before the driver followed streamed paths smoothly (the grasp itself now lands closer to
 // sim's; the shake's contact outcome is sensitive to it).
@@ -92,7 +92,7 @@ TEST(WamSession, Chapter5TrialOnWamEmulatedMatchesSim) {
   ASSERT_EQ(sim.progress.trials_done, 1);
   ASSERT_EQ(wam.progress.trials_done, 1) << "failed attempts " << wam.progress.failed_attempts;
   ASSERT_EQ(wam.interactions.size(), sim.interactions.size());
-  bool held = true;  // the hand holds the object: from grasp object up to the flip
+  bool held = true;  // the hand holds the object: from grasp object through the flip
   for (std::size_t i = 0; i < sim.interactions.size(); ++i) {
     const RecordedInteraction &s = sim.interactions[i], &w = wam.interactions[i];
     const std::int64_t ds = s.end_ns - s.start_ns, dw = w.end_ns - w.start_ns;
@@ -110,14 +110,16 @@ TEST(WamSession, Chapter5TrialOnWamEmulatedMatchesSim) {
     if (s.behaviour != "look") {
       EXPECT_NEAR(double(w.audio.samples.size()), dw * 1e-9 * 44100, 0.01 * 44100) << s.behaviour;
     }
-    if (s.behaviour == "flip") held = false;
+    if (s.behaviour == "drop_object") held = false;
     if (held) {
       EXPECT_EQ(outcome(w.truth), std::string(outcome(s.truth))) << s.behaviour;
       EXPECT_LT((wo - so).norm(), kHeldObjectTolerance) << s.behaviour;
     }
   }
   EXPECT_TRUE(sim.interactions[1].truth.block_inside) << "the seed's drop should land inside on sim (see the header)";
-  EXPECT_FALSE(held) << "the trial ran through its flip";
+  EXPECT_FALSE(held) << "the trial ran through its drop";
+  for (std::size_t i = 0; i < sim.interactions.size(); ++i)
+    if (sim.interactions[i].behaviour == "flip") EXPECT_FALSE(sim.interactions[i].truth.block_inside) << "not tipped out";
 
   ASSERT_NE(driver, nullptr);
   EXPECT_FALSE(driver->fault().has_value()) << *driver->fault();
