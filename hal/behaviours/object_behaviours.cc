@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -105,7 +105,7 @@ BehaviourSpan flip(Robot& robot, const FlipOptions& o) {
   Arm& arm = robot.arm();
   const Eigen::Isometry3d start = arm.grasp_pose();
   // Plan: each pose solved from the joints of the one before.
-  std::vector<Eigen::VectorXd> path{arm.joint_state().q};
+  std::vector<Eigen::VectorXd> path{arm.limits().clamped(arm.joint_state().q)};
   for (int k = 1; k <= o.steps; ++k) {
     const double f = double(k) / o.steps;
     Eigen::Isometry3d pose = start;
@@ -135,14 +135,15 @@ BehaviourSpan flip(Robot& robot, const FlipOptions& o) {
 BehaviourSpan drop_object(Robot& robot, const DropObjectOptions& o) {
   check_duration(o.duration_s, "drop_object");
   if (!(o.open_s >= 0) || !(o.back_off_s > 0) || !(o.back_off >= 0) || o.open_s + o.back_off_s > o.duration_s)
-    throw std::invalid_argument("drop_object: need 0 <= open_s, 0 < back_off_s, 0 <= back_off, open_s + back_off_s <= duration_s");
+    throw std::invalid_argument(
+        "drop_object: need 0 <= open_s, 0 < back_off_s, 0 <= back_off, open_s + back_off_s <= duration_s");
   BehaviourSpan s{"drop_object", robot.now_ns(), 0};
   robot.hand().open();
   robot.wait(o.open_s);
   Arm& arm = robot.arm();
   Eigen::Isometry3d away = arm.grasp_pose();
   away.translation() -= o.back_off * away.linear().col(2);  // against the palm normal, out of the rim
-  const Eigen::VectorXd q = arm.joint_state().q;
+  const Eigen::VectorXd q = arm.limits().clamped(arm.joint_state().q);
   const std::optional<Eigen::VectorXd> back = o.back_off > 0 ? arm.solve(away, q) : std::nullopt;
   const double speed = back ? (*back - q).cwiseAbs().maxCoeff() / o.back_off_s : 0.0;
   if (back && speed <= arm.limits().max_velocity.minCoeff()) arm.move_joints(*back, std::max(speed, 0.05));

@@ -19,6 +19,9 @@ struct JointLimits {
   Eigen::VectorXd max_velocity;    // rad/s, > 0
   Eigen::VectorXd max_torque;      // N*m, > 0
   int dof() const { return static_cast<int>(lower.size()); }
+  // q with every joint moved inside [lower, upper]: a measured position can lie a hair past a
+  // limit the arm is held at, and a posture for the IK must not.
+  Eigen::VectorXd clamped(const Eigen::VectorXd& q) const { return q.cwiseMax(lower).cwiseMin(upper); }
 };
 
 // The WAM's limits: positions of the WAM manual (sim::WamModel), torques = the effort limits

@@ -40,7 +40,8 @@ const std::vector<Field>& fields() {
       GROUNDED_FIELD(flip, turn),                   GROUNDED_FIELD(flip, shift_left),
       GROUNDED_FIELD(flip, max_step_rad),
       GROUNDED_FIELD(drop_object, duration_s),      GROUNDED_FIELD(drop_object, open_s),
-      GROUNDED_FIELD(drop_object, back_off),        GROUNDED_FIELD(drop_object, back_off_s),      Field{"wave.times", nullptr},
+      GROUNDED_FIELD(drop_object, back_off),        GROUNDED_FIELD(drop_object, back_off_s),
+      Field{"wave.times", nullptr},
       GROUNDED_FIELD(wave, period_s),               GROUNDED_FIELD(wave, shoulder_amplitude),
       GROUNDED_FIELD(wave, command_period_s),
   };

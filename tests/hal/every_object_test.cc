@@ -130,7 +130,8 @@ TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlip
       EXPECT_FALSE(o.block_inside_after_flip) << spec.name << ": the flip did not tip the block out";
     EXPECT_TRUE(o.released) << spec.name << ": the hand still reports a grasp after drop_object";
     EXPECT_LT(o.dropped_z, o.held_z - 0.05) << spec.name << " was not let go";
-    if (GetParam().lands_on_table) EXPECT_TRUE(o.on_table_after_drop) << spec.name << " did not land on the table: at " << o.settled.transpose();
+    if (GetParam().lands_on_table)
+      EXPECT_TRUE(o.on_table_after_drop) << spec.name << " did not land on the table: at " << o.settled.transpose();
     ++count;
   }
   EXPECT_GT(count, 0);

@@ -133,7 +133,8 @@ TEST(Arm, ACartesianMoveFromAPostureChecksThePostureAndHandsItToTheIk) {
   arm.ik = Eigen::VectorXd(Eigen::Vector2d(0.2, 1.0));
   const std::string outside = message_of([&] { arm.move_cartesian(target, 0.4, Eigen::Vector2d(0.0, 2.5)); });
   EXPECT_NE(outside.find("Arm::move_cartesian posture: joint 2 (elbow) position 2.5"), std::string::npos) << outside;
-  EXPECT_THROW(arm.move_cartesian(target, 0.4, Eigen::Vector3d(0.0, 1.0, 0.0)), std::invalid_argument);  // 3 for 2 joints
+  // Three values for two joints.
+  EXPECT_THROW(arm.move_cartesian(target, 0.4, Eigen::Vector3d(0.0, 1.0, 0.0)), std::invalid_argument);
   EXPECT_THROW((void)arm.reachable(target, Eigen::Vector2d(0.0, 2.5)), std::invalid_argument);
   EXPECT_FALSE(arm.posture.has_value());
   EXPECT_EQ(arm.calls, 0);
