@@ -125,6 +125,14 @@ TEST(Arm, RefusedCommandsNeverReachTheBinding) {
   EXPECT_EQ(arm.calls, 3);
 }
 
+TEST(JointLimits, ClampedMovesEveryJointInsideItsRange) {
+  const JointLimits l = two_joints();
+  const Eigen::VectorXd inside = Eigen::Vector2d(0.5 * (l.lower[0] + l.upper[0]), l.upper[1]);
+  EXPECT_EQ(l.clamped(inside), inside);
+  const Eigen::VectorXd past = Eigen::Vector2d(l.lower[0] - 1e-5, l.upper[1] + 1e-5);
+  EXPECT_EQ(l.clamped(past), Eigen::VectorXd(Eigen::Vector2d(l.lower[0], l.upper[1])));
+}
+
 // A Cartesian move from a posture: the posture is checked like a joint command and reaches the
 // binding's IK; without one the IK gets none (it starts from the joint target).
 TEST(Arm, ACartesianMoveFromAPostureChecksThePostureAndHandsItToTheIk) {
