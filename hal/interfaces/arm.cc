@@ -60,7 +60,7 @@ bool Arm::reachable(const Eigen::Isometry3d& target, const Eigen::VectorXd& post
 }
 
 std::optional<Eigen::VectorXd> Arm::solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& posture) const {
-  checker_.check_positions(posture, "Arm::reachable posture");
+  checker_.check_positions(posture, "Arm::solve posture");  // reachable(target, posture) too
   if (!target.translation().allFinite() || !target.linear().allFinite()) return std::nullopt;
   std::optional<Eigen::VectorXd> q = inverse_kinematics(target, &posture);
   if (q && !checker_.within_positions(*q)) q.reset();
