@@ -49,11 +49,15 @@ Eigen::VectorXd Arm::solve_checked(const Eigen::Isometry3d& target, const std::s
   return *q;
 }
 
-bool Arm::reachable(const Eigen::Isometry3d& target) const {
-  if (!target.translation().allFinite() || !target.linear().allFinite()) return false;
-  const std::optional<Eigen::VectorXd> q = inverse_kinematics(target, nullptr);
-  return q && checker_.within_positions(*q);
+std::optional<Eigen::VectorXd> Arm::solve_within_limits(const Eigen::Isometry3d& target,
+                                                        const Eigen::VectorXd* posture) const {
+  if (!target.translation().allFinite() || !target.linear().allFinite()) return std::nullopt;
+  std::optional<Eigen::VectorXd> q = inverse_kinematics(target, posture);
+  if (q && !checker_.within_positions(*q)) q.reset();
+  return q;
 }
+
+bool Arm::reachable(const Eigen::Isometry3d& target) const { return solve_within_limits(target, nullptr).has_value(); }
 
 bool Arm::reachable(const Eigen::Isometry3d& target, const Eigen::VectorXd& posture) const {
   return solve(target, posture).has_value();
@@ -61,10 +65,7 @@ bool Arm::reachable(const Eigen::Isometry3d& target, const Eigen::VectorXd& post
 
 std::optional<Eigen::VectorXd> Arm::solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& posture) const {
   checker_.check_positions(posture, "Arm::solve posture");  // reachable(target, posture) too
-  if (!target.translation().allFinite() || !target.linear().allFinite()) return std::nullopt;
-  std::optional<Eigen::VectorXd> q = inverse_kinematics(target, &posture);
-  if (q && !checker_.within_positions(*q)) q.reset();
-  return q;
+  return solve_within_limits(target, &posture);
 }
 
 void Arm::move_cartesian(const Eigen::Isometry3d& target, double max_speed) {

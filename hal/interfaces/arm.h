@@ -85,6 +85,9 @@ class Arm {
  private:
   Eigen::VectorXd solve_checked(const Eigen::Isometry3d& target, const std::string& what,
                                 const Eigen::VectorXd* posture = nullptr) const;
+  // The binding's IK answer if the target is finite and the answer within the limits; else none.
+  std::optional<Eigen::VectorXd> solve_within_limits(const Eigen::Isometry3d& target,
+                                                     const Eigen::VectorXd* posture) const;
   LimitChecker checker_;
 };
 

@@ -106,7 +106,7 @@ class EveryShippedObject : public testing::TestWithParam<SetCase> {};
 // protocols' grasp_retries; the thesis's robot repeated 63 of its 2000 grasps): the flipped green
 // bucket's rim grasp fails in 1-2 of 6 seeds. Retries are counted, and are few.
 TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlippedAndDropped) {
-  int count = 0, retries = 0;
+  int count = 0, retries = 0, tip_outs_checked = 0;
   for (const sim::LabelledObject& lo : sim::load_shipped_object_set(GetParam().set)) {
     const sim::ObjectSpec& spec = lo.spec;
     SCOPED_TRACE(spec.name);
@@ -126,8 +126,10 @@ TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlip
     EXPECT_NEAR(o.after_move_dy, -0.20, 0.03) << spec.name << " did not move 20 cm right with the hand";
     EXPECT_GT(o.after_shake_z, 0.10) << spec.name << " fell during the shake";
     EXPECT_GT(o.turned_deg, 110.0) << spec.name << " was not turned over by the flip";
-    if (o.block_inside_before_flip)
+    if (o.block_inside_before_flip) {
+      ++tip_outs_checked;
       EXPECT_FALSE(o.block_inside_after_flip) << spec.name << ": the flip did not tip the block out";
+    }
     EXPECT_TRUE(o.released) << spec.name << ": the hand still reports a grasp after drop_object";
     EXPECT_LT(o.dropped_z, o.held_z - 0.05) << spec.name << " was not let go";
     if (GetParam().lands_on_table)
@@ -135,6 +137,8 @@ TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlip
     ++count;
   }
   EXPECT_GT(count, 0);
+  // The tip-out check ran: the upright containers still held the block when the flip began.
+  if (GetParam().with_block) EXPECT_GT(tip_outs_checked, 0);
   EXPECT_LE(retries, 2) << "object grasps repeated";
 }
 
