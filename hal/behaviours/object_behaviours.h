@@ -17,13 +17,17 @@ namespace grounded::hal {
 
 struct GraspObjectOptions {
   // One grasp for every object, upright or flipped (a behaviour that changed with the pose would
-  // hand the learner the answer): the grasp point 1.5 cm inside the upper edge and 7 cm above it,
+  // hand the learner the answer): the grasp point 2.5 cm inside the upper edge and 7 cm above it,
   // so the open fingertips (~8.5 cm below the grasp point) reach 1.5 cm down: over a rim, F1 and
   // F2 go inside the wall and F3 outside; over a flipped object's base, F1 and F2 press on it and
   // F3 hooks the outside. In the sim this holds every one of the 100 shipped objects
   // (tests/hal/every_object_test.cc) given the width across the closing direction; the earlier
-  // 5 mm / 3.5 cm rim grasp failed on every flipped object.
-  double rim_inset = 0.015;       // m: grasp point this far inside the upper edge
+  // 5 mm / 3.5 cm rim grasp failed on every flipped object. The inset is measured from the mark,
+  // and the experimenter places objects with a 5 mm s.d.: at 1.5 cm, a draw of 1 cm away from the
+  // hand left the palm 4 mm from a flipped base's edge, F3 closed on nothing, and 23 of 300
+  // chapter-5 grasps failed (all of flipped objects); at 2.5 cm 1 of 300 (a probe of grasp block,
+  // drop, grasp object on the 20 objects x 15 seeds; docs/reproducing.md, grasps).
+  double rim_inset = 0.025;       // m: grasp point this far inside the upper edge
   double grasp_above_rim = 0.07;  // m: grasp point above the upper edge
   double approach_above = 0.15;  // m: start of the straight-line descent above the grasp point
   double lift = 0.15;            // m: straight up after closing
