@@ -231,6 +231,24 @@ TEST(Behaviours, GraspObjectReportsWhetherItHoldsTheObject) {
   EXPECT_LT(t.object().z(), 0.02);
 }
 
+// The experimenter puts an object down within a few millimetres of its mark (5 mm s.d.), and the
+// grasp is planned from the mark: it must still hold when the object lies 12 mm (2.4 s.d.) further
+// from the hand than marked, where the palm is nearest a flipped base's edge. With the rim inset
+// of 1.5 cm this left the palm 3 mm from the edge and F3 closed on nothing.
+TEST(Behaviours, GraspObjectHoldsAnObjectPlacedOffItsMark) {
+  for (const char* name : {"wicker_basket/flipped", "green_bucket/flipped", "bed_riser/flipped", "red_bucket"}) {
+    Trial t(name, 5, /*assist=*/true);
+    Eigen::Isometry3d pose = t.object_pose();
+    pose.translation() = Eigen::Vector3d(t.object_mark().x(), t.object_mark().y() + 0.012, pose.translation().z());
+    t.world.set_pose(t.experimenter.object_id(), pose);
+    t.robot->wait(0.2);  // settled where it was put
+    const double upper = t.spec.pose == sim::Pose::Upright ? t.spec.top.x() : t.spec.bottom.x();
+    const GraspResult g = grasp_object(*t.robot, t.object_mark(), upper, t.spec.height);
+    EXPECT_TRUE(g.grasped) << name;
+    EXPECT_GT(t.object().z(), 0.10) << name << " was not lifted";
+  }
+}
+
 // Without the grasp assist, friction alone does not hold a rim-grasped bucket (sim/README.md:
 // the fingertips' point contacts cannot bear the moment of its weight about the rim), and the
 // report must say so: the object slips out during the lift while the fingers are still closing
