@@ -242,8 +242,7 @@ TEST(Behaviours, GraspObjectHoldsAnObjectPlacedOffItsMark) {
     pose.translation() = Eigen::Vector3d(t.object_mark().x(), t.object_mark().y() + 0.012, pose.translation().z());
     t.world.set_pose(t.experimenter.object_id(), pose);
     t.robot->wait(0.2);  // settled where it was put
-    const double upper = t.spec.pose == sim::Pose::Upright ? t.spec.top.x() : t.spec.bottom.x();
-    const GraspResult g = grasp_object(*t.robot, t.object_mark(), upper, t.spec.height);
+    const GraspResult g = grasp_object(*t.robot, t.object_mark(), grasp_width(t.spec), t.spec.height);  // as the session
     EXPECT_TRUE(g.grasped) << name;
     EXPECT_GT(t.object().z(), 0.10) << name << " was not lifted";
   }
