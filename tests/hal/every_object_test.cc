@@ -105,8 +105,7 @@ class EveryShippedObject : public testing::TestWithParam<SetCase> {};
 // A failed object grasp repeats the trial with the next attempt's seed, as a session does (the
 // protocols' grasp_retries; the thesis's robot repeated 63 of its 2000 grasps). Retries are
 // counted, and are few: with the grasp 2.5 cm inside the rim, the flipped green and red buckets
-// (the widest flipped bases of chapter 5) each need one in the ch5 set at seed 7, and no other
-// set needs any.
+// each need one in the ch5 set at seed 7, and no other set needs any.
 TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlippedAndDropped) {
   int count = 0, retries = 0, tip_outs_checked = 0;
   for (const sim::LabelledObject& lo : sim::load_shipped_object_set(GetParam().set)) {
