@@ -8,13 +8,13 @@
 
 #include "hal/session/protocol.h"
 #include "hal/session/session.h"
+#include "tests/hal/test_files.h"
 
 namespace grounded::hal {
 namespace {
 
 std::string write_protocol(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::path(GROUNDED_BINARY_DIR) / "tests" / "hal" / (name + ".yaml");
-  std::filesystem::create_directories(path.parent_path());
+  const auto path = test_file(name + ".yaml");
   std::ofstream(path) << text;
   return path.string();
 }

@@ -11,6 +11,7 @@
 #include "hal/session/protocol.h"
 #include "hal/session/robot_transcript.h"
 #include "hal/session/session.h"
+#include "tests/hal/test_files.h"
 #include "hal/session/trial_workers.h"
 
 #include <csignal>
@@ -20,8 +21,7 @@ namespace {
 
 // Two objects, two trials each, the drop recorded with every sensor; a look at each object.
 Protocol two_by_two(TrialOrder order) {
-  const auto path = std::filesystem::path(GROUNDED_BINARY_DIR) / "tests" / "hal" / "two_by_two.yaml";
-  std::filesystem::create_directories(path.parent_path());
+  const auto path = test_file("two_by_two.yaml");
   std::ofstream(path) << R"(protocol: two_by_two
 objects: ch5
 select: [red_bucket, red_bucket/flipped]
