@@ -1,7 +1,8 @@
 // Where one physics step's cost goes (issue 5, "tell what limits it"): the world at rest, the arm
-// holding its posture with the hand open, built up one part at a time. The chapter-5 trial spends
-// about half its simulated time like this (the reaches and the waits), with an object on the
-// table that is upright in half the trials and flipped in the other half. Physics only.
+// holding its posture with the hand open, built up one part at a time. For about half of a
+// chapter-5 trial the object stands on the table while the arm reaches or waits (these rows hold
+// the arm still); the object is upright in half the trials and flipped in the other half.
+// Physics only.
 //   bench_sim --benchmark_filter=RestingStep      (the _median rows)
 // Rows: robot (the arm and hand alone), robot_block (+ the small block on the table), upright
 // (+ chapter 5's red bucket standing on its base), flipped (the same bucket on its rim), and

@@ -11,12 +11,12 @@
 
 #include "hal/session/protocol.h"
 #include "hal/session/session.h"
-#include "tests/hal/test_files.h"
 #include "sim/render/cameras.h"
 #include "sim/render/demo_scene.h"
 #include "sim/render/rasterizer.h"
 #include "sim/robot/robot.h"
 #include "sim/world/experimenter.h"
+#include "tests/hal/test_files.h"
 
 namespace grounded::hal {
 namespace {

@@ -11,8 +11,8 @@
 #include "hal/session/protocol.h"
 #include "hal/session/robot_transcript.h"
 #include "hal/session/session.h"
-#include "tests/hal/test_files.h"
 #include "hal/session/trial_workers.h"
+#include "tests/hal/test_files.h"
 
 #include <csignal>
 
