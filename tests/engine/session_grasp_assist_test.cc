@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "engine/graph_runner.h"
+#include "tests/test_dir.h"
 
 namespace grounded {
 namespace {
@@ -16,18 +17,17 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const fs::path kDir = fs::path(GROUNDED_BINARY_DIR) / "test-tmp" / "session_grasp_assist";
 
 // The protocol file says `grasp_assist: <protocol_says>`; the node's param is the graph param
 // `grasp_assist`, set with --set. The report reaches results.json through eval.Summary.
 fs::path write_graph(bool protocol_says) {
-  fs::create_directories(kDir);
-  std::ofstream(kDir / "drop.yaml") << "protocol: drop\nobjects: ch5\nselect: [red_bucket]\ntrials: 1\n"
+  const fs::path dir = testing::test_dir();
+  std::ofstream(dir / "drop.yaml") << "protocol: drop\nobjects: ch5\nselect: [red_bucket]\ntrials: 1\n"
                                        "look_first: false\ngrasp_assist: "
                                     << (protocol_says ? "true" : "false")
                                     << "\nsequence:\n  - grasp_block\n  - position_above\n"
                                        "  - {behaviour: drop_block, record: [audio]}\n";
-  std::ofstream(kDir / "g.yaml") << "graph: g\n"
+  std::ofstream(dir / "g.yaml") << "graph: g\n"
                                     "params: {grasp_assist: protocol}\n"
                                     "nodes:\n"
                                     "  - id: session\n"
@@ -37,13 +37,13 @@ fs::path write_graph(bool protocol_says) {
                                     "  - id: summary\n"
                                     "    type: eval.Summary\n"
                                     "    inputs: {in: [session]}\n";
-  return kDir / "g.yaml";
+  return dir / "g.yaml";
 }
 
 RunOutcome run(bool protocol_says, const std::string& node_says) {
   RunRequest req;
   req.graph_path = write_graph(protocol_says).string();
-  req.output_dir = kDir / ("out-" + std::to_string(protocol_says) + "-" + node_says);
+  req.output_dir = testing::test_dir() / ("out-" + std::to_string(protocol_says) + "-" + node_says);
   req.load.overrides.emplace_back("grasp_assist", node_says);
   return run_graph_file(req);
 }
@@ -65,17 +65,17 @@ TEST(SessionGraspAssist, TheProtocolsSettingUnlessTheGraphSaysOnOrOff) {
 // By friction alone the sim's hand lifts no object by its rim (sim/README.md): a session whose
 // every trial is skipped says so, rather than leave a node downstream to fail on no data.
 TEST(SessionGraspAssist, ASessionThatRecordedNothingSaysWhy) {
-  fs::create_directories(kDir);
-  std::ofstream(kDir / "grasp.yaml") << "protocol: grasp\nobjects: ch5\nselect: [red_bucket]\ntrials: 1\n"
+  const fs::path dir = testing::test_dir();
+  std::ofstream(dir / "grasp.yaml") << "protocol: grasp\nobjects: ch5\nselect: [red_bucket]\ntrials: 1\n"
                                         "look_first: false\ngrasp_assist: false\ngrasp_retries: 0\nsequence:\n"
                                         "  - grasp_block\n  - position_above\n  - drop_block\n  - reach_object\n"
                                         "  - {behaviour: grasp_object, record: [audio]}\n  - lift_object\n";
-  std::ofstream(kDir / "nothing.yaml") << "graph: g\nnodes:\n  - id: session\n    type: hal.Session\n"
+  std::ofstream(dir / "nothing.yaml") << "graph: g\nnodes:\n  - id: session\n    type: hal.Session\n"
                                           "    params: {protocol: grasp.yaml, progress: false}\n"
                                           "    outputs: {audio: audio, report: session}\n";
   RunRequest req;
-  req.graph_path = (kDir / "nothing.yaml").string();
-  req.output_dir = kDir / "out-nothing";
+  req.graph_path = (dir / "nothing.yaml").string();
+  req.output_dir = dir / "out-nothing";
   const RunOutcome out = run_graph_file(req);
   ASSERT_FALSE(out.ok());
   const std::string e = out.status ? out.diagnostics.to_string() : out.status.error().to_string();

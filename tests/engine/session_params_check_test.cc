@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "engine/graph_runner.h"
+#include "tests/test_dir.h"
 
 namespace grounded {
 namespace {
@@ -16,15 +17,14 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-const fs::path kDir = fs::path(GROUNDED_BINARY_DIR) / "test-tmp" / "session_params_check";
 
 // A session graph whose node takes the graph params `protocol`, `objects`, `blocks` and
 // `behaviour_params` (line 7 of the file), so each test changes one with --set.
 fs::path write_graph() {
-  fs::create_directories(kDir);
-  std::ofstream(kDir / "wave.yaml") << "protocol: wave\nobjects: ch5\nselect: [red_bucket]\ntrials: 1\nlook_first: false\n"
+  const fs::path dir = testing::test_dir();
+  std::ofstream(dir / "wave.yaml") << "protocol: wave\nobjects: ch5\nselect: [red_bucket]\ntrials: 1\nlook_first: false\n"
                                        "sequence:\n  - {behaviour: wave, record: [proprio]}\n";
-  std::ofstream(kDir / "g.yaml") << "graph: g\n"
+  std::ofstream(dir / "g.yaml") << "graph: g\n"
                                     "params: {protocol: wave.yaml, objects: [], blocks: [], behaviour_params: []}\n"
                                     "nodes:\n"
                                     "  - id: session\n"
@@ -33,7 +33,7 @@ fs::path write_graph() {
                                     "      {protocol: \"${protocol}\", objects: \"${objects}\", blocks: \"${blocks}\", "
                                     "behaviour_params: \"${behaviour_params}\", progress: false}\n"
                                     "    outputs: {proprio: proprio}\n";
-  return kDir / "g.yaml";
+  return dir / "g.yaml";
 }
 
 std::string errors_with(const std::string& param, const std::string& value) {
@@ -88,7 +88,7 @@ TEST(SessionParamsCheck, AProtocolThatDoesNotLoadFailsValidation) {
 TEST(SessionParamsCheck, RunStopsBeforeTheSessionStarts) {
   RunRequest req;
   req.graph_path = write_graph().string();
-  req.output_dir = kDir / "out";
+  req.output_dir = testing::test_dir() / "out";
   req.load.overrides.emplace_back("behaviour_params", "[wave.period=2]");
   const RunOutcome out = run_graph_file(req);
   EXPECT_FALSE(out.ok());

@@ -16,7 +16,7 @@
 #include "sim/render/rasterizer.h"
 #include "sim/robot/robot.h"
 #include "sim/world/experimenter.h"
-#include "tests/hal/test_files.h"
+#include "tests/test_dir.h"
 
 namespace grounded::hal {
 namespace {
@@ -76,7 +76,7 @@ TEST(ZCamMount, ChapterFourSeesTheBottomOfEveryContainerItPushesAndOfTheNovelOne
 // A look at the empty table through a mount that looks at a bare patch of table from 1.57 m: the
 // depth at the image centre is that distance (from the head it would be about 1 m).
 TEST(ZCamMount, ASessionTakesItsFramesFromTheProtocolsMount) {
-  const auto path = test_file("mounted.yaml");
+  const auto path = grounded::testing::test_dir() / "mounted.yaml";
   std::ofstream(path) << "protocol: mounted\nobjects: ch5\nselect: [red_bucket]\ntrials: 1\nlook_first: false\n"
                          "sequence: [{behaviour: look, record: [rgbd]}]\n"
                          "zcam: {eye: [1.0, 0.25, 1.5], look_at: [0.55, 0.25, 0.0]}\n";

@@ -8,13 +8,13 @@
 
 #include "hal/session/protocol.h"
 #include "hal/session/session.h"
-#include "tests/hal/test_files.h"
+#include "tests/test_dir.h"
 
 namespace grounded::hal {
 namespace {
 
 std::string write_protocol(const std::string& name, const std::string& text) {
-  const auto path = test_file(name + ".yaml");
+  const auto path = grounded::testing::test_dir() / (name + ".yaml");
   std::ofstream(path) << text;
   return path.string();
 }

@@ -12,7 +12,7 @@
 #include "hal/session/robot_transcript.h"
 #include "hal/session/session.h"
 #include "hal/session/trial_workers.h"
-#include "tests/hal/test_files.h"
+#include "tests/test_dir.h"
 
 #include <csignal>
 
@@ -21,7 +21,7 @@ namespace {
 
 // Two objects, two trials each, the drop recorded with every sensor; a look at each object.
 Protocol two_by_two(TrialOrder order) {
-  const auto path = test_file("two_by_two.yaml");
+  const auto path = grounded::testing::test_dir() / "two_by_two.yaml";
   std::ofstream(path) << R"(protocol: two_by_two
 objects: ch5
 select: [red_bucket, red_bucket/flipped]
