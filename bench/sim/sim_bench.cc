@@ -18,11 +18,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <iterator>
 #include <numbers>
 #include <vector>
 
+#include "engine/cpu_time.h"
 #include "sim/robot/robot.h"
 #include "sim/world/experimenter.h"
 #include "sim/world/sensor_rig.h"
@@ -120,12 +120,10 @@ void run(benchmark::State& state, Sensors sensors) {
     consumer->keep = sensors.keep;
     state.ResumeTiming();
     const auto t0 = std::chrono::steady_clock::now();
-    timespec c0{}, c1{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+    const double c0 = thread_cpu_seconds();
     trial(*w, rig.get(), *consumer, e, seconds);
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+    cpu += thread_cpu_seconds() - c0;
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    cpu += (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
     contacts += static_cast<double>(rig ? rig->drain_contact_events().size() : w->drain_contact_events().size());
     frames += static_cast<double>(consumer->frames);
     benchmark::DoNotOptimize(w->state_hash());

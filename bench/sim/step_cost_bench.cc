@@ -11,10 +11,10 @@
 // real-time factor that cost allows), contact_points (contact points per step, every pair).
 #include <benchmark/benchmark.h>
 
-#include <ctime>
 #include <memory>
 #include <string>
 
+#include "engine/cpu_time.h"
 #include "sim/world/world.h"
 
 namespace grounded::sim {
@@ -25,19 +25,13 @@ struct RestingScene {
   std::string object;  // "" = none; a ch5 object name, "/flipped" for its flipped pose
 };
 
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 void BM_RestingStep(benchmark::State& state, const RestingScene& scene) {
   constexpr int kSteps = 2000;
+  WorldConfig c;
+  c.with_robot = scene.robot;
   double cpu = 0, points = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    WorldConfig c;
-    c.with_robot = scene.robot;
     auto w = std::make_unique<World>(c);
     // The experimenter's marks (sim/world/experimenter.h), without the noise.
     if (!scene.object.empty())
@@ -45,17 +39,17 @@ void BM_RestingStep(benchmark::State& state, const RestingScene& scene) {
     if (scene.block) w->load_block(find_block(load_shipped_blocks(), "small_block"), Placement{0.45, -0.35, 0.0});
     w->step_for(0.5);  // everything comes to rest
     state.ResumeTiming();
-    const double c0 = thread_cpu_s();
+    const double c0 = thread_cpu_seconds();
     for (int k = 0; k < kSteps; ++k) {
       w->step();
       for (const ContactPairState& p : w->touching()) points += p.contacts;
     }
-    cpu += thread_cpu_s() - c0;
+    cpu += thread_cpu_seconds() - c0;
     benchmark::DoNotOptimize(w->state_hash());
   }
   const double steps = kSteps * static_cast<double>(state.iterations());
   state.counters["us_per_step"] = 1e6 * cpu / steps;
-  state.counters["rtf_cpu"] = steps * WorldConfig{}.dt / cpu;
+  state.counters["rtf_cpu"] = steps * c.dt / cpu;
   state.counters["contact_points"] = points / steps;
 }
 

@@ -17,7 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-
 // The protocol file says `grasp_assist: <protocol_says>`; the node's param is the graph param
 // `grasp_assist`, set with --set. The report reaches results.json through eval.Summary.
 fs::path write_graph(bool protocol_says) {

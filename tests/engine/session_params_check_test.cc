@@ -17,7 +17,6 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-
 // A session graph whose node takes the graph params `protocol`, `objects`, `blocks` and
 // `behaviour_params` (line 7 of the file), so each test changes one with --set.
 fs::path write_graph() {

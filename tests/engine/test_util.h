@@ -7,15 +7,9 @@
 
 #include "engine/graph_runner.h"
 #include "tests/engine/testing_nodes.h"
+#include "tests/test_dir.h"  // temp_dir, test_dir
 
 namespace grounded::testing {
-
-inline std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(GROUNDED_BINARY_DIR) / "test-tmp" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 inline std::string write_graph(const std::filesystem::path& dir, const std::string& text,
                                const std::string& name = "graph.yaml") {
