@@ -90,7 +90,8 @@ nodes:
     # ties to the nearest: the unified categories are numbers without an order, and with three
     # neighbours in three categories the smallest number would win (nodes/learn/knn.h)
     # skip: an object whose every trial was skipped (its grasps failed) has a view but no category
-    params: {k: 3, ties: nearest, unlabelled: skip}
+    # fewer_rows: all: a quick run on two objects has two training views for the three neighbours
+    params: {k: 3, ties: nearest, unlabelled: skip, fewer_rows: all}
     inputs: {train: views_pca, train_labels: unified.k, queries: novel_views_pca}
     outputs: {labels: novel_predicted}
   - id: novel

@@ -98,6 +98,18 @@ TEST(Chapter5, TwelveCombinationsConsensusAndNovelObjects) {
   EXPECT_GE(s["interactions"]["drop_block"].value("block_inside", 0), 2);
 }
 
+// A quick run on an object and its flipped twin (README: `--set 'objects=[a, b]'`): two training
+// views for the visual model's three neighbours, so both vote (`fewer_rows: all`), and the run
+// reaches its summary instead of stopping at the k-NN.
+TEST(Chapter5, RunsOnTwoObjects) {
+  const RunOutcome out = run("ch5_multimodal.yaml", "ch5_two", {{"trials", "1"}, {"objects", "[red_bucket, red_bucket/flipped]"}});
+  ASSERT_TRUE(out.ok()) << errors(out);
+  EXPECT_EQ(out.results_json["results"]["visual_model"]["k"], 2);
+  const auto& s = out.results_json["summary"];
+  EXPECT_EQ(s["novel_total"].get<int>(), 30);
+  EXPECT_EQ(s["combinations"].size(), 12u);
+}
+
 TEST(Chapter6, DependencyGraphStringsAndCategories) {
   const RunOutcome out = run("ch6_dependency.yaml", "ch6",
                              {{"objects", "[red_bucket, red_bucket/flipped]"}, {"blocks", "[tennis_ball, purple_block]"}});

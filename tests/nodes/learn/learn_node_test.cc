@@ -178,6 +178,46 @@ nodes:
       << sigtest::describe(out);
 }
 
+// Two training rows for k = 3 (chapter 5 on two objects): an error that says what to set, or
+// with `fewer_rows: all` both vote, as k = 2 would, and the result says so.
+TEST(LearnNodes, FewerTrainingRowsThanKIsAnErrorUnlessAllVote) {
+  auto graph = [](const std::string& knn_params) {
+    return R"(
+graph: two_rows
+nodes:
+  - id: train
+    type: test.sig.Emit
+    params: {packets: [{object: cup, trial: 0, matrix: [[0, 0]]}, {object: box, trial: 0, matrix: [[4, 4]]}]}
+    outputs: {matrix: train}
+  - id: labels
+    type: test.sig.Emit
+    params: {packets: [{labels: [0, 1], items: [cup, box]}]}
+    outputs: {labels: labels}
+  - id: queries
+    type: test.sig.Emit
+    params: {packets: [{object: mug, trial: 0, matrix: [[1, 1]]}, {object: crate, trial: 0, matrix: [[3, 3.5]]}]}
+    outputs: {matrix: queries}
+  - {id: knn, type: learn.Knn, params: {k: 3, ties: nearest)" +
+           knn_params + R"(}, inputs: {train: train, train_labels: labels, queries: queries}, outputs: {labels: pred}}
+  - {id: j, type: io.WriteJson, inputs: {in: pred}}
+)";
+  };
+  const auto strict = run(temp_dir("learn_knn_fewer_error"), graph(""));
+  EXPECT_NE(sigtest::run_error(strict).find("k = 3 but only 2 training rows (fewer_rows: all lets them all vote)"),
+            std::string::npos)
+      << sigtest::describe(strict);
+
+  const auto all = run(temp_dir("learn_knn_fewer_all"), graph(", fewer_rows: all"));
+  ASSERT_TRUE(all.ok()) << sigtest::describe(all);
+  const auto& r = all.results_json["results"];
+  EXPECT_EQ(r["knn"]["k"], 2);
+  // One vote each: the nearest neighbour's label wins.
+  EXPECT_EQ(r["j"]["labels"], nlohmann::json({0, 1}));
+  const Eigen::MatrixXd train{{0, 0}, {4, 4}}, queries{{1, 1}, {3, 3.5}};
+  const std::vector<int> labels{0, 1};
+  EXPECT_EQ(r["j"]["labels"], nlohmann::json(learn::knn_predict(train, labels, queries, 2, learn::KnnTies::nearest)));
+}
+
 TEST(LearnNodes, ShapeAndLabelMismatchesAreErrors) {
   const auto dir = temp_dir("learn_bad");
   sigtest::write_file(dir / "train.csv", "a,b\n0,0\n1,1\n2,2\n");
