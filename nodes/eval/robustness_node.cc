@@ -59,9 +59,14 @@ class RobustnessNode : public study::StudyNode {
     const auto cls = std::find(in.classes.begin(), in.classes.end(), skewed_class);
     if (cls == in.classes.end())
       return node_error(ctx, "skewed_class: no object has class '" + skewed_class + "'");
+    const int keep = ctx.param<int>("skewed_keep");
+    const int of_class = int(std::count(in.truth.begin(), in.truth.end(), int(cls - in.classes.begin())));
+    if (of_class < keep)
+      return node_error(ctx, "skewed_keep: " + std::to_string(keep) + " " + skewed_class + " objects to keep, but the data has " +
+                                 std::to_string(of_class) + " (a smaller skewed_keep, or data of more objects)");
     ctx.note("check a: " + std::to_string(repeats) + " skewed object sets");
     const auto kept = cluster::draw_kept_objects(in.truth, int(cls - in.classes.begin()),
-                                                 ctx.param<int>("skewed_keep"), repeats, st.seeds.first_draws);
+                                                 keep, repeats, st.seeds.first_draws);
     nlohmann::json a = check_json(st.runs(cluster::kept_object_runs(in.data, kept)), st, table, rows, "skewed");
     for (size_t r = 0; r < kept.size(); ++r) {
       std::vector<std::string> names_kept;

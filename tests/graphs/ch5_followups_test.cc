@@ -94,6 +94,13 @@ void check_robustness(const RunOutcome& original) {
   EXPECT_EQ(s["concatenated"]["misclassified"], theirs["misclassified"]);
   EXPECT_DOUBLE_EQ(s["concatenated"]["information_gain"].get<double>(), theirs["information_gain"].get<double>());
   EXPECT_TRUE(fs::exists(out.output_dir / "robustness.csv"));
+
+  // Check (a) on data of too few non-containers: the param and both counts are named.
+  const RunOutcome few = run("ch5_robustness.yaml", "ch5-robustness-few",
+                             {{"data", original.output_dir.string()}, {"repeats", "3"}, {"skewed_keep", "3"}});
+  ASSERT_FALSE(few.ok());
+  EXPECT_NE(errors(few).find("skewed_keep: 3 non-container objects to keep, but the data has 2"), std::string::npos)
+      << errors(few);
 }
 
 TEST(Ch5FollowUps, RunOnTheDataSetsAChapterRunSaved) {
