@@ -8,42 +8,49 @@
 namespace grounded::hal {
 namespace {
 
+// What a field may be set to: durations, forces, rates and lengths of a move are positive;
+// heights, gaps, insets and the lean are at least 0; angles, amplitudes (their sign is the
+// direction) and the grasp's height above the rim (below it is a deeper grasp) are any number.
+enum class Domain { any, non_negative, positive };
+
 struct Field {
   const char* name;  // "behaviour.field"
   std::function<double*(BehaviourParams&)> number;  // null for wave.times
+  Domain domain = Domain::any;
 };
 
 const std::vector<Field>& fields() {
-#define GROUNDED_FIELD(b, f) Field{#b "." #f, [](BehaviourParams& p) { return &p.b.f; }}
+  using enum Domain;
+#define GROUNDED_FIELD(b, f, d) Field{#b "." #f, [](BehaviourParams& p) { return &p.b.f; }, d}
   static const std::vector<Field> all = {
-      GROUNDED_FIELD(grasp_block, clear_height),    GROUNDED_FIELD(grasp_block, approach_height),
-      GROUNDED_FIELD(grasp_block, grasp_height),    GROUNDED_FIELD(grasp_block, lift_height),
-      GROUNDED_FIELD(grasp_block, yaw),             GROUNDED_FIELD(grasp_block, approach_s),
-      GROUNDED_FIELD(grasp_block, descend_s),       GROUNDED_FIELD(grasp_block, close_s),
-      GROUNDED_FIELD(grasp_block, lift_s),          GROUNDED_FIELD(grasp_block, force_limit_n),
-      GROUNDED_FIELD(position_above, drop_height),
-      GROUNDED_FIELD(position_above, move_s),       GROUNDED_FIELD(position_above, release_tilt),
-      GROUNDED_FIELD(drop_block, settle_s),
-      GROUNDED_FIELD(push, distance),               GROUNDED_FIELD(push, gap),
-      GROUNDED_FIELD(push, hand_half_depth),        GROUNDED_FIELD(push, push_height),
-      GROUNDED_FIELD(push, clear_height),           GROUNDED_FIELD(push, travel_s),
-      GROUNDED_FIELD(push, descend_s),              GROUNDED_FIELD(push, push_s),
-      GROUNDED_FIELD(push, retreat_s),              GROUNDED_FIELD(grasp_object, rim_inset),
-      GROUNDED_FIELD(grasp_object, grasp_above_rim), GROUNDED_FIELD(grasp_object, approach_above),
-      GROUNDED_FIELD(grasp_object, lift),           GROUNDED_FIELD(grasp_object, approach_s),
-      GROUNDED_FIELD(grasp_object, descend_s),      GROUNDED_FIELD(grasp_object, close_s),
-      GROUNDED_FIELD(grasp_object, lift_s),         GROUNDED_FIELD(grasp_object, force_limit_n),
-      GROUNDED_FIELD(move_right, distance),         GROUNDED_FIELD(move_right, duration_s),
-      GROUNDED_FIELD(shake, duration_s),            GROUNDED_FIELD(shake, frequency_hz),
-      GROUNDED_FIELD(shake, shoulder_amplitude),    GROUNDED_FIELD(shake, wrist_amplitude),
-      GROUNDED_FIELD(shake, command_period_s),      GROUNDED_FIELD(flip, duration_s),
-      GROUNDED_FIELD(flip, turn),                   GROUNDED_FIELD(flip, shift_left),
-      GROUNDED_FIELD(flip, max_step_rad),
-      GROUNDED_FIELD(drop_object, duration_s),      GROUNDED_FIELD(drop_object, open_s),
-      GROUNDED_FIELD(drop_object, back_off),        GROUNDED_FIELD(drop_object, back_off_s),
+      GROUNDED_FIELD(grasp_block, clear_height, non_negative),    GROUNDED_FIELD(grasp_block, approach_height, non_negative),
+      GROUNDED_FIELD(grasp_block, grasp_height, non_negative),    GROUNDED_FIELD(grasp_block, lift_height, non_negative),
+      GROUNDED_FIELD(grasp_block, yaw, any),                      GROUNDED_FIELD(grasp_block, approach_s, positive),
+      GROUNDED_FIELD(grasp_block, descend_s, positive),           GROUNDED_FIELD(grasp_block, close_s, positive),
+      GROUNDED_FIELD(grasp_block, lift_s, positive),              GROUNDED_FIELD(grasp_block, force_limit_n, positive),
+      GROUNDED_FIELD(position_above, drop_height, positive),
+      GROUNDED_FIELD(position_above, move_s, positive),           GROUNDED_FIELD(position_above, release_tilt, non_negative),
+      GROUNDED_FIELD(drop_block, settle_s, non_negative),
+      GROUNDED_FIELD(push, distance, positive),                   GROUNDED_FIELD(push, gap, non_negative),
+      GROUNDED_FIELD(push, hand_half_depth, non_negative),        GROUNDED_FIELD(push, push_height, non_negative),
+      GROUNDED_FIELD(push, clear_height, non_negative),           GROUNDED_FIELD(push, travel_s, positive),
+      GROUNDED_FIELD(push, descend_s, positive),                  GROUNDED_FIELD(push, push_s, positive),
+      GROUNDED_FIELD(push, retreat_s, positive),                  GROUNDED_FIELD(grasp_object, rim_inset, non_negative),
+      GROUNDED_FIELD(grasp_object, grasp_above_rim, any),         GROUNDED_FIELD(grasp_object, approach_above, non_negative),
+      GROUNDED_FIELD(grasp_object, lift, positive),               GROUNDED_FIELD(grasp_object, approach_s, positive),
+      GROUNDED_FIELD(grasp_object, descend_s, positive),          GROUNDED_FIELD(grasp_object, close_s, positive),
+      GROUNDED_FIELD(grasp_object, lift_s, positive),             GROUNDED_FIELD(grasp_object, force_limit_n, positive),
+      GROUNDED_FIELD(move_right, distance, any),                  GROUNDED_FIELD(move_right, duration_s, positive),
+      GROUNDED_FIELD(shake, duration_s, positive),                GROUNDED_FIELD(shake, frequency_hz, positive),
+      GROUNDED_FIELD(shake, shoulder_amplitude, any),             GROUNDED_FIELD(shake, wrist_amplitude, any),
+      GROUNDED_FIELD(shake, command_period_s, positive),          GROUNDED_FIELD(flip, duration_s, positive),
+      GROUNDED_FIELD(flip, turn, any),                            GROUNDED_FIELD(flip, shift_left, any),
+      GROUNDED_FIELD(flip, max_step_rad, positive),
+      GROUNDED_FIELD(drop_object, duration_s, positive),          GROUNDED_FIELD(drop_object, open_s, non_negative),
+      GROUNDED_FIELD(drop_object, back_off, non_negative),        GROUNDED_FIELD(drop_object, back_off_s, positive),
       Field{"wave.times", nullptr},
-      GROUNDED_FIELD(wave, period_s),               GROUNDED_FIELD(wave, shoulder_amplitude),
-      GROUNDED_FIELD(wave, command_period_s),
+      GROUNDED_FIELD(wave, period_s, positive),                   GROUNDED_FIELD(wave, shoulder_amplitude, any),
+      GROUNDED_FIELD(wave, command_period_s, positive),
   };
 #undef GROUNDED_FIELD
   return all;
@@ -81,6 +88,8 @@ void set_behaviour_param(BehaviourParams& params, const std::string& assignment)
     params.wave.times = int(v);
     return;
   }
+  if (field->domain == Domain::positive && !(v > 0)) fail("must be > 0");
+  if (field->domain == Domain::non_negative && !(v >= 0)) fail("must be >= 0");
   *field->number(params) = v;
 }
 

@@ -65,6 +65,20 @@ TEST(SessionParamsCheck, EveryBadAssignmentIsReported) {
   EXPECT_EQ(reported, 3u) << e;
 }
 
+// A value outside its field's domain (a negative duration, a negative lean) fails validation at
+// the param's line, not in the session's first trial; a signed field takes a negative value.
+TEST(SessionParamsCheck, AValueOutsideItsFieldsDomainFailsValidation) {
+  const std::string e =
+      errors_with("behaviour_params", "[shake.duration_s=-1, position_above.release_tilt=-0.1, drop_block.settle_s=0, "
+                                      "move_right.distance=-0.1, shake.frequency_hz=0]");
+  EXPECT_THAT(e, HasSubstr("g.yaml:7:"));
+  EXPECT_THAT(e, HasSubstr("'shake.duration_s=-1': must be > 0"));
+  EXPECT_THAT(e, HasSubstr("'position_above.release_tilt=-0.1': must be >= 0"));
+  EXPECT_THAT(e, HasSubstr("'shake.frequency_hz=0': must be > 0"));
+  EXPECT_THAT(e, Not(HasSubstr("settle_s")));
+  EXPECT_THAT(e, Not(HasSubstr("move_right.distance")));
+}
+
 TEST(SessionParamsCheck, AnObjectOrBlockTheSetLacksIsTheSubsetsFault) {
   const std::string objects = errors_with("objects", "[red_bucket, red_buckt]");
   EXPECT_THAT(objects, HasSubstr("node 'session': param 'objects': "));
