@@ -62,8 +62,9 @@ class RobustnessNode : public study::StudyNode {
     const int keep = ctx.param<int>("skewed_keep");
     const int of_class = int(std::count(in.truth.begin(), in.truth.end(), int(cls - in.classes.begin())));
     if (of_class < keep)
-      return node_error(ctx, "skewed_keep: " + std::to_string(keep) + " " + skewed_class + " objects to keep, but the data has " +
-                                 std::to_string(of_class) + " (a smaller skewed_keep, or data of more objects)");
+      return node_error(ctx, "skewed_keep: " + std::to_string(keep) + " " + skewed_class +
+                                 " objects to keep, but the data has " + std::to_string(of_class) +
+                                 " (a smaller skewed_keep, or data of more objects)");
     ctx.note("check a: " + std::to_string(repeats) + " skewed object sets");
     const auto kept = cluster::draw_kept_objects(in.truth, int(cls - in.classes.begin()),
                                                  keep, repeats, st.seeds.first_draws);
