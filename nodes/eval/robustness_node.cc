@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <set>
 
 #include "engine/registry.h"
 #include "nodes/cluster/study_draws.h"
@@ -80,7 +81,12 @@ class RobustnessNode : public study::StudyNode {
     a["keep"] = ctx.param<int>("skewed_keep");
     result["skewed"] = std::move(a);
 
-    // (b) the data of one object of each class removed per combination.
+    // (b) the data of one object of each class removed per combination: nothing is left where
+    // every class has one object.
+    if (size_t(n) <= std::set<int>(in.truth.begin(), in.truth.end()).size())
+      return node_error(ctx, "check b removes one object of each class from every combination, and the data has " +
+                                 std::to_string(n) + " objects in as many classes: none would be left (data of more "
+                                 "objects)");
     ctx.note("check b: " + std::to_string(repeats) + " runs with missing data");
     const auto removed = cluster::draw_removed_objects(in.truth, int(in.data.size()), repeats, st.seeds.second_draws);
     nlohmann::json b = check_json(st.runs(cluster::removed_object_runs(in.data, removed)), st, table, rows, "removed");

@@ -108,6 +108,14 @@ TEST(Chapter5, RunsOnTwoObjects) {
   const auto& s = out.results_json["summary"];
   EXPECT_EQ(s["novel_total"].get<int>(), 30);
   EXPECT_EQ(s["combinations"].size(), 12u);
+  // The robustness study on these data: check (b) would remove both objects, and says so.
+  const RunOutcome robustness =
+      run("ch5_robustness.yaml", "ch5_two_robustness", {{"data", out.output_dir.string()}, {"skewed_keep", "1"}});
+  ASSERT_FALSE(robustness.ok());
+  EXPECT_NE(errors(robustness).find("check b removes one object of each class from every combination, and the data "
+                                    "has 2 objects in as many classes"),
+            std::string::npos)
+      << errors(robustness);
 }
 
 TEST(Chapter6, DependencyGraphStringsAndCategories) {

@@ -9,3 +9,8 @@ add_test(NAME GroundedProfile.PrintsTheRunsTimePerNode
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_profile_test.sh $<TARGET_FILE:grounded>
                  ${PROJECT_SOURCE_DIR}/graphs/examples/occurrence_csv.yaml ${PROJECT_BINARY_DIR}/test-tmp/grounded-profile)
 set_tests_properties(GroundedProfile.PrintsTheRunsTimePerNode PROPERTIES LABELS unit)
+# scripts/figures on a small run of every chapter graph and of chapter 5's follow-ups (~40 s).
+add_test(NAME Figures.DrawsEveryChaptersFigures
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.py $<TARGET_FILE:grounded>
+                 ${PROJECT_SOURCE_DIR}/scripts ${PROJECT_SOURCE_DIR}/graphs ${PROJECT_BINARY_DIR}/test-tmp/figures)
+set_tests_properties(Figures.DrawsEveryChaptersFigures PROPERTIES LABELS graph)
