@@ -60,15 +60,21 @@ class RobustnessNode : public study::StudyNode {
     const auto cls = std::find(in.classes.begin(), in.classes.end(), skewed_class);
     if (cls == in.classes.end())
       return node_error(ctx, "skewed_class: no object has class '" + skewed_class + "'");
+    const int skewed = int(cls - in.classes.begin());
     const int keep = ctx.param<int>("skewed_keep");
-    const int of_class = int(std::count(in.truth.begin(), in.truth.end(), int(cls - in.classes.begin())));
+    const int of_class = int(std::count(in.truth.begin(), in.truth.end(), skewed));
     if (of_class < keep)
       return node_error(ctx, "skewed_keep: " + std::to_string(keep) + " " + skewed_class +
                                  " objects to keep, but the data has " + std::to_string(of_class) +
                                  " (a smaller skewed_keep, or data of more objects)");
+    // (b) removes one object of each class: nothing is left where every class has one. Both
+    // checks' needs are judged before either runs.
+    if (size_t(n) <= std::set<int>(in.truth.begin(), in.truth.end()).size())
+      return node_error(ctx, "check b removes one object of each class from every combination, and the data has " +
+                                 std::to_string(n) + " objects in as many classes: none would be left (data of more "
+                                 "objects)");
     ctx.note("check a: " + std::to_string(repeats) + " skewed object sets");
-    const auto kept = cluster::draw_kept_objects(in.truth, int(cls - in.classes.begin()),
-                                                 keep, repeats, st.seeds.first_draws);
+    const auto kept = cluster::draw_kept_objects(in.truth, skewed, keep, repeats, st.seeds.first_draws);
     nlohmann::json a = check_json(st.runs(cluster::kept_object_runs(in.data, kept)), st, table, rows, "skewed");
     for (size_t r = 0; r < kept.size(); ++r) {
       std::vector<std::string> names_kept;
@@ -78,15 +84,10 @@ class RobustnessNode : public study::StudyNode {
       a["runs"][r]["kept"] = names_kept;
     }
     a["class"] = skewed_class;
-    a["keep"] = ctx.param<int>("skewed_keep");
+    a["keep"] = keep;
     result["skewed"] = std::move(a);
 
-    // (b) the data of one object of each class removed per combination: nothing is left where
-    // every class has one object.
-    if (size_t(n) <= std::set<int>(in.truth.begin(), in.truth.end()).size())
-      return node_error(ctx, "check b removes one object of each class from every combination, and the data has " +
-                                 std::to_string(n) + " objects in as many classes: none would be left (data of more "
-                                 "objects)");
+    // (b) the data of one object of each class removed per combination.
     ctx.note("check b: " + std::to_string(repeats) + " runs with missing data");
     const auto removed = cluster::draw_removed_objects(in.truth, int(in.data.size()), repeats, st.seeds.second_draws);
     nlohmann::json b = check_json(st.runs(cluster::removed_object_runs(in.data, removed)), st, table, rows, "removed");
