@@ -172,7 +172,7 @@ Protocol load_protocol(const std::string& path) {
   if (p.blocks.empty()) fail(path, root["blocks"], "blocks", "needs at least one block");
   if (const auto n = root["trials"]) {
     p.trials = scalar<int>(path, n, "trials", "an integer");
-    if (p.trials < 0) fail(path, n, "trials", "must be >= 0");
+    if (p.trials < 1) fail(path, n, "trials", "must be >= 1");
   }
   if (const auto n = root["order"]) {
     const auto s = scalar<std::string>(path, n, "order", "round_robin or object_by_object");

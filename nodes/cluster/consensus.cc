@@ -250,20 +250,24 @@ ConsensusResult consensus(const std::vector<std::vector<int>>& labelings, const 
   return r;
 }
 
+bool splits_items(const std::vector<int>& labeling) {
+  int first = -1;
+  for (int c : labeling) {
+    if (c < 0) continue;
+    if (first < 0) first = c;
+    else if (c != first) return true;
+  }
+  return false;
+}
+
+bool any_splits(const std::vector<std::vector<int>>& labelings) {
+  return std::any_of(labelings.begin(), labelings.end(), splits_items);
+}
+
 std::vector<std::size_t> splitting_labelings(const std::vector<std::vector<int>>& labelings) {
   std::vector<std::size_t> out;
-  for (std::size_t q = 0; q < labelings.size(); ++q) {
-    int first = -1;
-    for (int c : labelings[q]) {
-      if (c < 0) continue;
-      if (first < 0) {
-        first = c;
-      } else if (c != first) {
-        out.push_back(q);
-        break;
-      }
-    }
-  }
+  for (std::size_t q = 0; q < labelings.size(); ++q)
+    if (splits_items(labelings[q])) out.push_back(q);
   if (out.empty()) {
     for (std::size_t q = 0; q < labelings.size(); ++q) out.push_back(q);
   }

@@ -96,6 +96,11 @@ double average_nmi(const std::vector<int>& labels, const std::vector<std::vector
 // consensus (cluster.Consensus's skip_single_cluster).
 std::vector<std::size_t> splitting_labelings(const std::vector<std::vector<int>>& labelings);
 
+// Whether the labelling puts the items it labels (label >= 0) into at least two clusters.
+bool splits_items(const std::vector<int>& labeling);
+// Whether any of them does.
+bool any_splits(const std::vector<std::vector<int>>& labelings);
+
 // Labellings from an items x labellings matrix, one labelling per column: a NaN
 // (empty CSV cell) or negative cell = missing. Throws std::invalid_argument
 // "labelings: non-integer value 1.5 at row r, column c" for anything else.

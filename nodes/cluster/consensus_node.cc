@@ -22,7 +22,10 @@ class ConsensusNode : public Node {
         .output("labels", "Labels", "consensus cluster of each item (-1 if no labelling labels it)")
         .output("anmi", "Matrix",
                 "average NMI of every candidate: rows are methods, columns k = k_min.. (up to k_max or the item count)")
-        .param_int("k_min", 2, "smallest number of consensus clusters tried", 1, 100000)
+        .param_int("k_min", 2,
+                   "smallest number of consensus clusters tried (1 when no labelling splits the items: nothing "
+                   "supports a cut)",
+                   1, 100000)
         .param_int("k_max", 10, "largest number of consensus clusters tried", 1, 100000)
         .check_not_below("k_max", "k_min")
         .param_list("methods", ParamKind::StringList, nlohmann::json{"cspa", "hgpa", "mcla"},
@@ -64,6 +67,14 @@ class ConsensusNode : public Node {
       ConsensusOptions options;
       options.k_min = ctx.param<int>("k_min");
       options.k_max = ctx.param<int>("k_max");
+      // Inputs that all put every item in one cluster support no split: every candidate of two
+      // clusters or more would score ANMI 0 and the first would win, an arbitrary cut.
+      if (options.k_min > 1 && !any_splits(used)) {
+        ctx.note("no labelling splits the items (all " + std::to_string(used.size()) +
+                 " put every item in one cluster): the consensus is one cluster, below k_min = " +
+                 std::to_string(options.k_min));
+        options.k_min = options.k_max = 1;
+      }
       options.methods.clear();
       for (const auto& m : ctx.param<std::vector<std::string>>("methods"))
         options.methods.push_back(parse_consensus_method(m));

@@ -85,6 +85,10 @@ inline std::vector<ParamProblem> check_session_params(const nlohmann::json& para
   } catch (const std::exception& e) {
     out.push_back(subset_problem("blocks", hal::kBlocksSubsetField, e.what()));
   }
+  // No trial at all would reach the graph's first learner as an empty data set, whose error
+  // names that node rather than the count.
+  if (params.at("trials").get<std::int64_t>() == 0)
+    out.push_back({"trials", "0 interactions per object: a session needs at least 1 (-1: the protocol's)"});
   // Every bad assignment, not only the first; a misspelt field gets the nearest names rather
   // than all of them (docs/hal.md lists them).
   const auto fields = hal::behaviour_param_names();

@@ -17,20 +17,20 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-// A session graph whose node takes the graph params `protocol`, `objects`, `blocks` and
-// `behaviour_params` (line 7 of the file), so each test changes one with --set.
+// A session graph whose node takes the graph params `protocol`, `objects`, `blocks`,
+// `behaviour_params` and `trials` (line 7 of the file), so each test changes one with --set.
 fs::path write_graph() {
   const fs::path dir = testing::test_dir();
   std::ofstream(dir / "wave.yaml") << "protocol: wave\nobjects: ch5\nselect: [red_bucket]\ntrials: 1\nlook_first: false\n"
                                        "sequence:\n  - {behaviour: wave, record: [proprio]}\n";
   std::ofstream(dir / "g.yaml") << "graph: g\n"
-                                    "params: {protocol: wave.yaml, objects: [], blocks: [], behaviour_params: []}\n"
+                                    "params: {protocol: wave.yaml, objects: [], blocks: [], behaviour_params: [], trials: -1}\n"
                                     "nodes:\n"
                                     "  - id: session\n"
                                     "    type: hal.Session\n"
                                     "    params:\n"
                                     "      {protocol: \"${protocol}\", objects: \"${objects}\", blocks: \"${blocks}\", "
-                                    "behaviour_params: \"${behaviour_params}\", progress: false}\n"
+                                    "behaviour_params: \"${behaviour_params}\", trials: \"${trials}\", progress: false}\n"
                                     "    outputs: {proprio: proprio}\n";
   return dir / "g.yaml";
 }
@@ -77,6 +77,22 @@ TEST(SessionParamsCheck, AValueOutsideItsFieldsDomainFailsValidation) {
   EXPECT_THAT(e, HasSubstr("'shake.frequency_hz=0': must be > 0"));
   EXPECT_THAT(e, Not(HasSubstr("settle_s")));
   EXPECT_THAT(e, Not(HasSubstr("move_right.distance")));
+}
+
+// No trial at all fails validation at the count, not at the graph's first learner (a SOM with no
+// columns); a protocol file asking for none fails at its field.
+TEST(SessionParamsCheck, NoTrialsAtAllFailsValidation) {
+  const std::string e = errors_with("trials", "0");
+  EXPECT_THAT(e, HasSubstr("g.yaml:7:"));
+  EXPECT_THAT(e, HasSubstr("node 'session': param 'trials': 0 interactions per object: a session needs at least 1"));
+  EXPECT_EQ(errors_with("trials", "2"), "");
+  std::ofstream(testing::test_dir() / "none.yaml") << "protocol: none\nobjects: ch5\ntrials: 0\n"
+                                                       "sequence:\n  - {behaviour: wave, record: [proprio]}\n";
+  const std::string file = errors_with("protocol", "none.yaml");
+  EXPECT_THAT(file, HasSubstr("param 'protocol': "));
+  EXPECT_THAT(file, HasSubstr("none.yaml:3:"));
+  EXPECT_THAT(file, HasSubstr("trials"));
+  EXPECT_THAT(file, HasSubstr("must be >= 1"));
 }
 
 TEST(SessionParamsCheck, AnObjectOrBlockTheSetLacksIsTheSubsetsFault) {

@@ -49,6 +49,22 @@ TEST(ConsensusNode, OneClusterLabellingsAreLeftOut) {
   EXPECT_EQ(results(kept)["consensus"]["labelings"], 5);
 }
 
+// When every labelling puts every item in one cluster, no candidate of two clusters or more
+// agrees with any of them (ANMI 0 for all, the first an arbitrary cut): the consensus is the one
+// cluster they agree on, whatever k_min says.
+TEST(ConsensusNode, LabellingsThatAllKeepTheItemsTogetherGiveOneCluster) {
+  const char* constant = "item,grasp,move\na,0,1\nb,0,1\nc,0,1\nd,0,1\n";
+  const auto out = run_graph("consensus_all_constant", graph("{k_min: 2, k_max: 3, seed: 3}"),
+                             {{"labelings.csv", constant}});
+  ASSERT_TRUE(out.ok()) << failure_text(out);
+  const auto& r = results(out);
+  EXPECT_EQ(r["labels"]["labels"], nlohmann::json::parse("[0,0,0,0]"));
+  EXPECT_EQ(r["consensus"]["k"], 1);
+  EXPECT_EQ(r["consensus"]["clusters"], 1);
+  EXPECT_DOUBLE_EQ(r["consensus"]["anmi"].get<double>(), 1.0);
+  EXPECT_EQ(r["consensus"]["labelings"], 2);
+}
+
 TEST(ConsensusNode, AgreeingLabellingsGiveTheirPartitionWithAnmiOne) {
   const auto out = run_graph("consensus_agree", graph("{k_min: 2, k_max: 3, methods: [cspa, mcla], seed: 3}"),
                              {{"labelings.csv", kAgreeing}});
