@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -15,10 +16,29 @@
 
 namespace grounded::hal {
 
-TrialWorkers::TrialWorkers(int workers, std::size_t units, RunUnit run) : units_(units) {
+namespace {
+
+// Each worker's shared slots: for two workers, room for two chapter-5 trials' ZCam frames each
+// (250 colour images of 0.9 MB, 250 depth images of 0.3 MB a trial) beside the trial the graph
+// is consuming; 768 MiB each, reserved only as written. More workers share 1.5 GiB.
+std::vector<SharedFrames::SizeClass> shared_slots(int workers) {
+  const std::size_t slots = std::max<std::size_t>(64, std::size_t(1024) / std::size_t(std::max(workers, 2)));
+  return {{std::size_t{512} << 10, slots}, {std::size_t{1} << 20, slots}};
+}
+
+}  // namespace
+
+TrialWorkers::TrialWorkers(int workers, std::size_t units, RunUnit run, bool share_frames) : units_(units) {
   if (workers < 1) throw std::invalid_argument("session workers: " + std::to_string(workers) + " (need at least 1)");
   const pid_t parent = ::getpid();
   for (int w = 0; w < workers; ++w) {
+    std::unique_ptr<SharedFrames> frames;
+    try {
+      if (share_frames) frames = std::make_unique<SharedFrames>(shared_slots(workers));
+    } catch (const std::runtime_error&) {
+      // No shared memory to be had (a tight address-space limit): this worker's images go through
+      // its pipe, as fast as before this existed.
+    }
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) {
       end_all();
@@ -38,14 +58,15 @@ TrialWorkers::TrialWorkers(int workers, std::size_t units, RunUnit run) : units_
       if (::getppid() != parent) ::_exit(1);
       ::close(fds[0]);
       for (const Worker& other : workers_) ::close(other.fd);
-      serve(w, workers, units, run, fds[1]);
+      serve(w, workers, units, run, fds[1], frames.get());
     }
     ::close(fds[1]);
-    workers_.push_back({pid, fds[0]});
+    workers_.push_back({pid, fds[0], std::move(frames)});
   }
 }
 
-void TrialWorkers::serve(int worker, int workers, std::size_t units, const RunUnit& run, int fd) {
+void TrialWorkers::serve(int worker, int workers, std::size_t units, const RunUnit& run, int fd,
+                         SharedFrames* frames) {
   // A unit's frames (hundreds of megabytes) are freed together once written: kept in the heap,
   // the next unit's frames reuse them instead of faulting fresh pages in.
   sim::keep_freed_memory_in_heap(std::size_t{1} << 30);
@@ -53,7 +74,7 @@ void TrialWorkers::serve(int worker, int workers, std::size_t units, const RunUn
   try {
     for (std::size_t u = std::size_t(worker); u < units; u += std::size_t(workers)) {
       UnitResult r = run(u);
-      write_unit(fd, r);
+      write_unit(fd, r, frames);
       if (r.error != UnitResult::Error::None) break;  // the session stops at this unit
     }
   } catch (...) {
@@ -70,7 +91,7 @@ UnitResult TrialWorkers::take(std::size_t unit) {
   UnitResult r;
   bool got = false;
   try {
-    got = read_unit(w.fd, r, frames_);
+    got = read_unit(w.fd, r, frames_, w.frames.get());
   } catch (const UnitRecordCutShort& e) {  // it died part-way
     throw std::runtime_error(std::string(e.what()) + ": " + why_ended(w, false));
   } catch (const std::exception& e) {       // unreadable: it may still be writing

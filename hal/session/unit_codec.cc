@@ -14,7 +14,7 @@ constexpr std::uint64_t kMagic = 0x31544E5555524724ull;  // "$GRUUNT1": catches 
 
 class Writer {
  public:
-  explicit Writer(int fd) : fd_(fd) { buf_.reserve(kBuffer); }
+  Writer(int fd, SharedFrames* shared) : fd_(fd), shared_(shared) { buf_.reserve(kBuffer); }
 
   template <typename T>
   void put(const T& v) {
@@ -44,11 +44,16 @@ class Writer {
     put<std::uint64_t>(std::uint64_t(v.size()));
     bytes(v.data(), std::size_t(v.size()) * sizeof(double));
   }
+  // An image goes into a shared slot where one is free (the record names the slot), else through
+  // the pipe (slot -1, then the bytes). Small ones always go through the pipe.
   void mat(const cv::Mat& m) {
+    const long slot = shared_ && m.total() * m.elemSize() >= kBuffer ? shared_->put(m) : -1;
+    put<std::int32_t>(m.rows);
+    put<std::int32_t>(m.cols);
+    put<std::int32_t>(m.type());
+    put<std::int64_t>(slot);
+    if (slot >= 0) return;
     const cv::Mat c = m.isContinuous() ? m : m.clone();
-    put<std::int32_t>(c.rows);
-    put<std::int32_t>(c.cols);
-    put<std::int32_t>(c.type());
     bytes(c.data, c.total() * c.elemSize());
   }
   void flush() {
@@ -69,12 +74,13 @@ class Writer {
     }
   }
   int fd_;
+  SharedFrames* shared_;
   std::vector<char> buf_;
 };
 
 class Reader {
  public:
-  Reader(int fd, sim::FramePool& frames) : fd_(fd), frames_(frames) {}
+  Reader(int fd, sim::FramePool& frames, SharedFrames* shared) : fd_(fd), frames_(frames), shared_(shared) {}
   // False at end of file before the first byte.
   bool first(void* p, std::size_t n) { return fill(p, n, true); }
   template <typename T>
@@ -109,6 +115,14 @@ class Reader {
   cv::Mat mat() {
     const auto rows = get<std::int32_t>(), cols = get<std::int32_t>(), type = get<std::int32_t>();
     if (rows < 0 || cols < 0 || rows > 1 << 16 || cols > 1 << 16) malformed("an image of " + std::to_string(rows) + "x" + std::to_string(cols));
+    if (const auto slot = get<std::int64_t>(); slot >= 0) {
+      if (!shared_) malformed("an image in shared memory, where there is none");
+      try {
+        return shared_->take(long(slot), rows, cols, type);
+      } catch (const std::runtime_error& e) {
+        malformed(e.what());
+      }
+    }
     cv::Mat m = frames_.make(rows, cols, type);
     bytes(m.data, m.total() * m.elemSize());
     return m;
@@ -135,6 +149,7 @@ class Reader {
   }
   int fd_;
   sim::FramePool& frames_;
+  SharedFrames* shared_;
 };
 
 void put_pose(Writer& w, const Eigen::Isometry3d& p) { w.bytes(p.matrix().data(), 16 * sizeof(double)); }
@@ -204,8 +219,8 @@ RobotEvent get_event(Reader& r) {
 
 }  // namespace
 
-void write_unit(int fd, const UnitResult& u) {
-  Writer w(fd);
+void write_unit(int fd, const UnitResult& u, SharedFrames* shared) {
+  Writer w(fd, shared);
   w.put(kMagic);
   w.put<std::uint64_t>(u.interactions.size());
   for (const auto& x : u.interactions) put_interaction(w, x);
@@ -216,8 +231,8 @@ void write_unit(int fd, const UnitResult& u) {
   w.flush();
 }
 
-bool read_unit(int fd, UnitResult& u, sim::FramePool& frames) {
-  Reader r(fd, frames);
+bool read_unit(int fd, UnitResult& u, sim::FramePool& frames, SharedFrames* shared) {
+  Reader r(fd, frames, shared);
   std::uint64_t magic = 0;
   if (!r.first(&magic, sizeof magic)) return false;
   if (magic != kMagic) Reader::malformed("no record header");
