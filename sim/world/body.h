@@ -8,6 +8,8 @@
 
 #include "sim/objects/object_spec.h"
 #include "sim/render/scene.h"
+#include "sim/sound/contact_event.h"
+#include "sim/world/ground_truth.h"
 #include "sim/world/materials.h"
 #include "sim/world/ode_handles.h"
 
@@ -39,6 +41,12 @@ struct SimBody {
   bool kinematic = false;
   bool is_object = false;             // loaded from an ObjectSpec (kept for block_inside)
   ObjectSpec object;
+  // Resting (WorldConfig::rest_objects): steps the body has been still, touching only the table;
+  // while asleep, its ODE body is disabled and `resting` holds what it pressed on the table with.
+  int still_steps = 0;
+  bool asleep = false;
+  std::vector<ContactPairState> resting_pairs;
+  std::vector<ContactEvent> resting_events;
 };
 
 }  // namespace grounded::sim

@@ -116,7 +116,9 @@ World::World(WorldConfig config)
   dWorldSetContactSurfaceLayer(w, config_.contact_surface_layer);
   dWorldSetContactMaxCorrectingVel(w, config_.max_correcting_vel);
   dWorldSetDamping(w, config_.linear_damping, config_.angular_damping);
-  dWorldSetAutoDisableFlag(w, 0);  // auto-disable would make outcomes depend on thresholds
+  // ODE's auto-disable stays off: it would freeze blocks too, and re-enable a body only inside
+  // the step, after its pairs were collided (World::update_rest and collide() rest objects instead).
+  dWorldSetAutoDisableFlag(w, 0);
   lights_ = {Light{Eigen::Vector3d(0.3, 0.2, -1.0), 0.7f}, Light{Eigen::Vector3d(-0.5, -0.4, -0.6), 0.25f}};
   build_table();
   if (config_.with_robot) robot_ = std::make_unique<Robot>(*this);
@@ -298,6 +300,7 @@ SimBody& World::mutable_body(int id) { return const_cast<SimBody&>(static_cast<c
 
 void World::set_pose(int id, const Eigen::Isometry3d& world_from_frame) {
   SimBody& b = mutable_body(id);
+  wake(b);
   set_body_pose(b.body.get(), world_from_frame * b.body_from_frame.inverse());
   dBodySetLinearVel(b.body.get(), 0, 0, 0);
   dBodySetAngularVel(b.body.get(), 0, 0, 0);
@@ -310,6 +313,7 @@ Eigen::Isometry3d World::pose(int id) const {
 
 void World::set_velocity(int id, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
   SimBody& b = mutable_body(id);
+  wake(b);
   // `linear` is the velocity of the frame origin; the body origin (COM) moves with it plus w x r.
   const Eigen::Vector3d r = body_pose(b.body.get()).translation() - pose(id).translation();
   const Eigen::Vector3d v = linear + angular.cross(r);
@@ -319,6 +323,7 @@ void World::set_velocity(int id, const Eigen::Vector3d& linear, const Eigen::Vec
 
 void World::set_kinematic(int id, bool kinematic) {
   SimBody& b = mutable_body(id);
+  wake(b);
   if (kinematic) dBodySetKinematic(b.body.get());
   else dBodySetDynamic(b.body.get());
   b.kinematic = kinematic;
@@ -327,6 +332,7 @@ void World::set_kinematic(int id, bool kinematic) {
 void World::set_mass_scale(int id, double scale) {
   if (!(scale > 0)) throw std::invalid_argument("set_mass_scale: scale must be positive");
   SimBody& b = mutable_body(id);
+  wake(b);
   dMass m;
   dBodyGetMass(b.body.get(), &m);
   dMassAdjust(&m, m.mass * scale);
@@ -335,7 +341,7 @@ void World::set_mass_scale(int id, double scale) {
 
 void World::set_friction_scale(int id, double scale) {
   if (!(scale > 0)) throw std::invalid_argument("set_friction_scale: scale must be positive");
-  mutable_body(id);
+  wake(mutable_body(id));
   friction_scale_[id] = scale;
 }
 
@@ -352,12 +358,59 @@ void World::reset(std::uint64_t seed) {
   previous_pairs_.clear();
   touching_.clear();
   events_.clear();
+  for (auto& b : bodies_)
+    if (b) wake(*b);  // what a body rested on is forgotten with the contacts
+}
+
+void World::wake(SimBody& b) {
+  b.still_steps = 0;
+  if (!b.asleep) return;
+  b.asleep = false;
+  b.resting_pairs.clear();
+  b.resting_events.clear();
+  dBodyEnable(b.body.get());
+}
+
+void World::update_rest(std::size_t first_event) {
+  if (!config_.rest_objects) return;
+  for (auto& bp : bodies_) {
+    if (!bp || !bp->is_object || bp->asleep || !bp->body || bp->kinematic) continue;
+    SimBody& b = *bp;
+    // Still, and pressing on the table alone: no hand, block or other object touches it.
+    bool on_table = false, alone = true;
+    for (const ContactPairState& p : touching_) {
+      if (p.body_a != b.id && p.body_b != b.id) continue;
+      if (p.body_a == -1) on_table = true;
+      else alone = false;
+    }
+    const dReal* v = dBodyGetLinearVel(b.body.get());
+    const dReal* w = dBodyGetAngularVel(b.body.get());
+    const bool still = Eigen::Vector3d(v[0], v[1], v[2]).norm() < config_.rest_speed &&
+                       Eigen::Vector3d(w[0], w[1], w[2]).norm() < config_.rest_spin;
+    b.still_steps = on_table && alone && still ? b.still_steps + 1 : 0;
+    if (b.still_steps < config_.rest_steps) continue;
+    // Asleep: out of the solve, at rest where it stands, pressing on the table as it did this step.
+    b.asleep = true;
+    dBodySetLinearVel(b.body.get(), 0, 0, 0);
+    dBodySetAngularVel(b.body.get(), 0, 0, 0);
+    dBodyDisable(b.body.get());
+    for (const ContactPairState& p : touching_)
+      if (p.body_b == b.id) {
+        b.resting_pairs.push_back(p);
+        b.resting_pairs.back().sliding_speed = 0;
+      }
+    for (std::size_t i = first_event; i < events_.size(); ++i)
+      if (events_[i].body_b == b.id && events_[i].body_a == -1) {
+        b.resting_events.push_back(events_[i]);
+        b.resting_events.back().sliding_speed = 0;
+      }
+  }
 }
 
 bool World::should_collide(int a, int b) const {
   const SimBody* ba = a >= 0 ? bodies_[a].get() : &table_;
   const SimBody* bb = b >= 0 ? bodies_[b].get() : &table_;
-  const bool dyn_a = ba->body && !ba->kinematic, dyn_b = bb->body && !bb->kinematic;
+  const bool dyn_a = ba->body && !ba->kinematic && !ba->asleep, dyn_b = bb->body && !bb->kinematic && !bb->asleep;
   if (!dyn_a && !dyn_b) return false;
   // Links of one robot overlap at their joints; the arm does not collide with itself.
   if (ba->kind == BodyKind::RobotLink && bb->kind == BodyKind::RobotLink) return false;
@@ -383,6 +436,20 @@ void World::collide() {
   std::vector<dContact> made;
   const int cap = config_.max_contacts_per_pair;
   std::vector<dContactGeom> buffer(cap);
+  // A resting body wakes when a body that moves (or is moved) touches it, before any of its pairs
+  // is collided, so this step solves it with the table under it.
+  for (const Candidate& c : candidates) {
+    const int a = static_cast<const GeomTag*>(dGeomGetData(c.g1))->body_id;
+    const int b = static_cast<const GeomTag*>(dGeomGetData(c.g2))->body_id;
+    if (a < 0 || b < 0 || a == b) continue;
+    SimBody& ba = *bodies_[a];
+    SimBody& bb = *bodies_[b];
+    if (ba.asleep == bb.asleep) continue;
+    SimBody& sleeper = ba.asleep ? ba : bb;
+    const SimBody& other = ba.asleep ? bb : ba;  // dynamic or kinematic, awake
+    if (!other.body) continue;
+    if (dCollide(c.g1, c.g2, 1, buffer.data(), sizeof(dContactGeom)) > 0) wake(sleeper);
+  }
   for (const Candidate& c : candidates) {
     const int a = static_cast<const GeomTag*>(dGeomGetData(c.g1))->body_id;
     const int b = static_cast<const GeomTag*>(dGeomGetData(c.g2))->body_id;
@@ -442,6 +509,7 @@ void World::emit_contact_events() {
   std::vector<ContactPairState> pairs;
   std::vector<Eigen::Vector3d> centre;
   std::vector<double> max_depth, max_approach;
+  std::vector<ContactPairState> touching_rest;
   for (const ContactRecord& r : records_) {
     const auto key = std::make_pair(r.body_a, r.body_b);
     auto [it, fresh] = index.emplace(key, pairs.size());
@@ -473,6 +541,15 @@ void World::emit_contact_events() {
     ++p.contacts;
   }
   const double step_start = time_ - config_.dt;
+  // A resting body presses on the table as when it fell asleep: the pair goes on, unchanged.
+  for (const auto& bp : bodies_) {
+    if (!bp || !bp->asleep) continue;
+    for (const ContactPairState& p : bp->resting_pairs) touching_rest.push_back(p);
+    for (ContactEvent e : bp->resting_events) {
+      e.time_s = step_start;
+      events_.push_back(e);
+    }
+  }
   std::vector<std::pair<int, int>> now;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const ContactPairState& p = pairs[k];
@@ -498,6 +575,8 @@ void World::emit_contact_events() {
     e.size_b_m = bb->size_m;
     events_.push_back(e);
   }
+  for (const ContactPairState& p : touching_rest) now.emplace_back(p.body_a, p.body_b);
+  pairs.insert(pairs.end(), touching_rest.begin(), touching_rest.end());
   std::sort(now.begin(), now.end());
   previous_pairs_ = std::move(now);
   touching_ = std::move(pairs);
@@ -512,7 +591,9 @@ void World::step() {
   ode_random_state_ = dRandGetSeed();
   ++steps_;
   time_ = static_cast<double>(steps_) * config_.dt;
+  const std::size_t first_event = events_.size();
   emit_contact_events();
+  update_rest(first_event);
   dJointGroupEmpty(contacts_.get());
   if (robot_) robot_->after_step(time_);
 }

@@ -67,6 +67,15 @@ struct WorldConfig {
   int arms = 1;                      // 1: the right arm only (the thesis's behaviours); 2: both
   bool grasp_assist = false;         // optional fixed joint palm-object once a grasp is stable
   std::string finger_material = "rubber";  // chapters 5-6 stretched rubber over the fingers
+  // An object that has stood still on the table for rest_steps, touching nothing else (below
+  // rest_speed and rest_spin), leaves the solve until a moving body touches it or it is moved:
+  // most of a trial's object stands alone while the arm fetches and carries the block, and its
+  // contacts with the table cost as much as the arm's (sim/README.md). Its weight still presses
+  // on the table (contact state, sound) as it did when it fell asleep. Blocks never sleep.
+  bool rest_objects = true;
+  int rest_steps = 200;
+  double rest_speed = 0.002;  // m/s
+  double rest_spin = 0.01;    // rad/s
 };
 
 // Where an object or block is put: on the table top at (x, y), turned by yaw about z.
@@ -151,6 +160,8 @@ class World {
   void collide();
   void emit_contact_events();
   bool should_collide(int a, int b) const;
+  void wake(SimBody& b);
+  void update_rest(std::size_t first_event);  // after a step: who falls asleep (this step's events from first_event)
 
   WorldConfig config_;
   MaterialTable materials_;
