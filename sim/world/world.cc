@@ -437,7 +437,10 @@ void World::collide() {
   const int cap = config_.max_contacts_per_pair;
   std::vector<dContactGeom> buffer(cap);
   // A resting body wakes when a body that moves (or is moved) touches it, before any of its pairs
-  // is collided, so this step solves it with the table under it.
+  // is collided, so this step solves it with the table under it. One that ODE itself enabled (a
+  // joint made to it, which ODE follows into its island) is awake as well.
+  for (auto& bp : bodies_)
+    if (bp && bp->asleep && dBodyIsEnabled(bp->body.get())) wake(*bp);
   for (const Candidate& c : candidates) {
     const int a = static_cast<const GeomTag*>(dGeomGetData(c.g1))->body_id;
     const int b = static_cast<const GeomTag*>(dGeomGetData(c.g2))->body_id;

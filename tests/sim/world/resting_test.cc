@@ -5,6 +5,8 @@
 // says. Blocks never sleep.
 #include <gtest/gtest.h>
 
+#include <ode/ode.h>
+
 #include "sim/objects/object_spec.h"
 #include "tests/sim/world/sim_test_util.h"
 
@@ -110,6 +112,26 @@ TEST(Resting, MovingASleepingObjectWakesIt) {
   const Eigen::Isometry3d start = w.pose(pusher);
   testing::drive_kinematic(w, pusher, [&](double t) { return testing::translated(start, Eigen::Vector3d(0.3 * t, 0, 0)); }, 1.0);
   EXPECT_GT(w.pose(obj).translation().x(), kMark.x + 0.02);  // pushed along
+}
+
+// A joint made to a sleeping object (the grasp assist's kind) makes ODE solve it again; the world
+// then counts it awake, so it gets its table contacts back instead of falling through the table.
+TEST(Resting, AJointToASleepingObjectWakesIt) {
+  World w(bare_world(true));
+  const int obj = w.load_object(spec("ch5", "red_bucket"), kMark);
+  w.step_for(1.0);
+  ASSERT_TRUE(w.body(obj).asleep);
+  Placement p = kMark;
+  p.lift = spec("ch5", "red_bucket").height + 0.05;
+  const int blk = w.load_block(find_block(load_shipped_blocks(), "small_block"), p);
+  dJointID j = dJointCreateFixed(w.ode_world(), nullptr);
+  dJointAttach(j, w.body(blk).body.get(), w.body(obj).body.get());
+  dJointSetFixed(j);
+  w.step_for(0.01);
+  EXPECT_FALSE(w.body(obj).asleep);
+  w.step_for(1.0);
+  EXPECT_GT(w.pose(obj).translation().z(), -0.01);  // still on the table top
+  dJointDestroy(j);
 }
 
 }  // namespace
