@@ -44,13 +44,13 @@ std::uint64_t read_all(const cv::Mat& m) {
 
 void units_through_workers(benchmark::State& state) {
   const bool share = state.range(0) != 0;
-  const auto kUnits = std::size_t(state.range(1));
+  const auto units = std::size_t(state.range(1));
   for (auto _ : state) {
     const double self0 = cpu_seconds(RUSAGE_SELF), children0 = cpu_seconds(RUSAGE_CHILDREN);
     const auto t0 = std::chrono::steady_clock::now();
     std::uint64_t sum = 0;
     {
-      TrialWorkers workers(2, kUnits, [](std::size_t) {
+      TrialWorkers workers(2, units, [](std::size_t) {
         static const std::vector<RgbdSample> frames = [] {
           std::vector<RgbdSample> f;
           cv::RNG rng(7);
@@ -68,16 +68,16 @@ void units_through_workers(benchmark::State& state) {
         r.interactions.push_back(std::move(x));
         return r;
       }, share);
-      for (std::size_t u = 0; u < kUnits; ++u) {
+      for (std::size_t u = 0; u < units; ++u) {
         const UnitResult r = workers.take(u);
         for (const auto& f : r.interactions[0].rgbd) sum += read_all(f.colour) + read_all(f.depth);
       }
     }  // the workers are reaped: their CPU is counted in RUSAGE_CHILDREN
     benchmark::DoNotOptimize(sum);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    state.counters["session_cpu_s"] = (cpu_seconds(RUSAGE_SELF) - self0) / double(kUnits);
-    state.counters["workers_cpu_s"] = (cpu_seconds(RUSAGE_CHILDREN) - children0) / double(kUnits);
-    state.counters["wall_s"] = wall / double(kUnits);
+    state.counters["session_cpu_s"] = (cpu_seconds(RUSAGE_SELF) - self0) / double(units);
+    state.counters["workers_cpu_s"] = (cpu_seconds(RUSAGE_CHILDREN) - children0) / double(units);
+    state.counters["wall_s"] = wall / double(units);
   }
 }
 

@@ -52,14 +52,13 @@ class SharedFrames::Memory : public cv::MatAllocator {
       throw std::runtime_error("shared frames: cannot map " + std::to_string(bytes_ >> 20) + " MiB: " + std::strerror(errno));
     base_ = static_cast<unsigned char*>(p);
     states_ = reinterpret_cast<std::atomic<std::uint32_t>*>(base_);  // zero pages: every slot free
-    slots_ = slots;
     mapped_.assign(slots, false);
   }
 
   ~Memory() override { ::munmap(base_, bytes_); }
 
   const std::vector<Class>& classes() const { return classes_; }
-  std::size_t slots() const { return slots_; }
+  std::size_t slots() const { return mapped_.size(); }
   std::atomic<std::uint32_t>& state(std::size_t slot) const { return states_[slot]; }
 
   // Maps a slot's pages into this process in one call the first time it is used here, where a
@@ -112,10 +111,10 @@ class SharedFrames::Memory : public cv::MatAllocator {
  private:
   std::vector<Class> classes_;
   unsigned char* base_ = nullptr;
-  std::size_t bytes_ = 0, slots_ = 0;
+  std::size_t bytes_ = 0;
   std::atomic<std::uint32_t>* states_ = nullptr;
   std::atomic<std::size_t> refs_{1};
-  std::vector<bool> mapped_;  // this process's
+  std::vector<bool> mapped_;  // per slot, whether this process has mapped it in
 };
 
 SharedFrames::SharedFrames(const std::vector<SizeClass>& classes)

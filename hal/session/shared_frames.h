@@ -7,7 +7,8 @@
 // the slot is free again when the session's last Mat of it goes.
 //
 // Slots come in size classes (e.g. 512 KiB for the ZCam's 320 x 240 float depth, 1 MiB for a
-// 640 x 480 BGR image); a frame takes the smallest free slot it fits. When none is free (the
+// 640 x 480 BGR image); a frame takes the lowest free slot of the first class, in the order given,
+// that it fits. When none is free (the
 // graph still holds that many frames) or a frame fits no class, put() says so and the caller
 // sends the bytes through the pipe as before: slower, never wrong, never blocking.
 //
