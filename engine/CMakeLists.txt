@@ -12,12 +12,14 @@ target_include_directories(grounded_engine PUBLIC
 target_link_libraries(grounded_engine PUBLIC nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE yaml-cpp ZLIB::ZLIB ${CMAKE_DL_LIBS})
 
-# Provenance: the version and the git revision the binary was built from.
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE GROUNDED_GIT_DESCRIBE
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT GROUNDED_GIT_DESCRIBE)
-  set(GROUNDED_GIT_DESCRIBE unknown)
-endif()
+# Provenance: the version, and the git revision the binary was built from, taken at every build
+# (cmake/GroundedGitDescribe.cmake) so that it names the commit built, not the one configured.
+set(grounded_git_header ${CMAKE_CURRENT_BINARY_DIR}/generated/grounded_git.h)
+add_custom_target(grounded_git_describe
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${grounded_git_header}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GroundedGitDescribe.cmake
+  BYPRODUCTS ${grounded_git_header} VERBATIM)
+add_dependencies(grounded_engine grounded_git_describe)
+target_include_directories(grounded_engine PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/version.cc PROPERTIES COMPILE_DEFINITIONS
-  "GROUNDED_VERSION=\"${PROJECT_VERSION}\";GROUNDED_GIT=\"${GROUNDED_GIT_DESCRIBE}\"")
+  "GROUNDED_VERSION=\"${PROJECT_VERSION}\"")

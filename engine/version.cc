@@ -2,11 +2,10 @@
 
 #include <zlib.h>
 
+#include "grounded_git.h"  // GROUNDED_GIT, written at every build (cmake/GroundedGitDescribe.cmake)
+
 #ifndef GROUNDED_VERSION
 #define GROUNDED_VERSION "unknown"
-#endif
-#ifndef GROUNDED_GIT
-#define GROUNDED_GIT "unknown"
 #endif
 
 namespace grounded {
