@@ -110,8 +110,8 @@ class EveryShippedObject : public testing::TestWithParam<SetCase> {};
 // a session does (the protocols' grasp_retries; the thesis's robot repeated 63 of its 2000).
 //
 // What every object must do is checked on every object. Three outcomes that the physics makes
-// now and then are counted instead, with the counts measured at base seeds 7-13 (this layout, the
-// shipped objects; session 20) as their bounds:
+// now and then are counted instead, and so are the repeated grasps, each against the most that
+// base seeds 7-13 gave (this layout, the shipped objects; session 20):
 //   - the grasp reports held but the object stays on the table: over a flipped base the level
 //     release leaves the block on top at times, and the fingers close on it (flipped flower pot,
 //     car trash can, small purple bucket: at most 1 a set; none in a session's 100 trials, whose
