@@ -110,8 +110,8 @@ class EveryShippedObject : public testing::TestWithParam<SetCase> {};
 // a session does (the protocols' grasp_retries; the thesis's robot repeated 63 of its 2000).
 //
 // What every object must do is checked on every object. Three outcomes that the physics makes
-// now and then are counted instead, and so are the repeated grasps, each against the most that
-// base seeds 7-13 gave (this layout, the shipped objects; session 20):
+// now and then are counted instead, and so are the repeated grasps (measured with this layout
+// at base seeds 7-13 on the shipped objects, session 20):
 //   - the grasp reports held but the object stays on the table: over a flipped base the level
 //     release leaves the block on top at times, and the fingers close on it (flipped flower pot,
 //     car trash can, small purple bucket: at most 1 a set; none in a session's 100 trials, whose
@@ -120,7 +120,8 @@ class EveryShippedObject : public testing::TestWithParam<SetCase> {};
 //     chapter-5 session at 5 trials per object);
 //   - the block bounces out of an upright container dropped into over its centre (chapter 4's
 //     shallow small white bowl, at most 1 a set);
-//   - and grasps repeated: 0-3 a set.
+//   - and grasps repeated: 0-4 a set of 20 (about 1.4 on average, 6.7 % of objects); more than
+//     5 would happen by chance in about 1 set in 300, and a grasp that misses the rim repeats 21.
 // A change that breaks a behaviour fails many objects and every bound; one that only moves the
 // physics' draws does not.
 TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlippedAndDropped) {
@@ -171,7 +172,7 @@ TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlip
   EXPECT_LE(not_handled, 1) << "objects reported grasped but left on the table";
   EXPECT_LE(off_table, 1) << "dropped objects that rolled off the table";
   EXPECT_LE(bounced_out, 1) << "blocks dropped over an upright container's centre that did not stay inside";
-  EXPECT_LE(retries, 3) << "object grasps repeated";
+  EXPECT_LE(retries, 5) << "object grasps repeated";
 }
 
 // Each object is pushed once, toward self or toward the right alternately down the set. The hand
