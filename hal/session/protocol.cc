@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "hal/session/behaviour_params.h"
 #include "sim/world/materials.h"
 
 namespace grounded::hal {
@@ -19,7 +20,8 @@ const std::set<std::string> kBehaviours = {"grasp_block",  "position_above", "dr
                                            "look"};
 const std::set<std::string> kTopKeys = {"protocol", "description", "objects", "select", "blocks", "trials", "order",
                                         "drop_points", "grasp_assist", "grasp_retries", "replace_block",
-                                        "look_first", "sequence", "record_trial", "colours", "zcam"};
+                                        "look_first", "sequence", "record_trial", "colours", "zcam",
+                                        "behaviour_params"};
 
 // "FILE:LINE: field: reason" for a node of the file.
 [[noreturn]] void fail(const std::string& file, const YAML::Node& at, const std::string& field,
@@ -121,6 +123,26 @@ ColourRange colour(const std::string& file, const YAML::Node& n, const std::stri
   }
   if (c.s_min > c.s_max || c.v_min > c.v_max) fail(file, n, field, "min above max in s or v");
   return c;
+}
+
+// behaviour_params: {behaviour.field: number, ...}, each checked here, so that a misspelt field
+// or a bad value names its line of the protocol file rather than failing the first trial.
+std::vector<std::string> behaviour_assignments(const std::string& file, const YAML::Node& n) {
+  if (!n.IsMap()) fail(file, n, "behaviour_params", "expected a mapping of behaviour.field: value (docs/hal.md)");
+  std::vector<std::string> out;
+  BehaviourParams scratch;
+  for (const auto& kv : n) {
+    const std::string field = "behaviour_params." + kv.first.Scalar();
+    const std::string assignment = kv.first.Scalar() + "=" + scalar<std::string>(file, kv.second, field, "a number");
+    try {
+      set_behaviour_param(scratch, assignment);
+    } catch (const std::invalid_argument& e) {
+      const std::string why = e.what(), prefix = "behaviour_params: ";  // the graph param's prefix
+      fail(file, kv.first, field, why.rfind(prefix, 0) == 0 ? why.substr(prefix.size()) : why);
+    }
+    out.push_back(assignment);
+  }
+  return out;
 }
 
 }  // namespace
@@ -238,6 +260,7 @@ Protocol load_protocol(const std::string& path) {
     for (const auto& kv : n) p.colours[kv.first.Scalar()] = colour(path, kv.second, "colours." + kv.first.Scalar());
   }
   if (const auto n = root["zcam"]) p.zcam = camera_mount(path, n, "zcam"), p.zcam_line = n.Mark().line + 1;
+  if (const auto n = root["behaviour_params"]) p.behaviour_params = behaviour_assignments(path, n);
   check_grasp_steps(p);
   return p;
 }

@@ -77,6 +77,9 @@ struct Protocol {
   // (thesis §4.2 gives no placement; ours looks into the containers, graphs/protocols/ch4.yaml).
   // Applied to the simulated bindings a Session makes; a binding given to the Session has its own.
   std::optional<CameraMount> zcam;
+  // The protocol's own behaviour options, "behaviour.field=value" (behaviour_params.h), applied
+  // over the behaviours' defaults and under a session's own (SessionOptions::behaviour_params).
+  std::vector<std::string> behaviour_params;
   int select_line = 0, blocks_line = 0;          // where `select` and `blocks` are (0: not in the file)
   int look_first_line = 0, record_trial_line = 0, zcam_line = 0;  // likewise
 };

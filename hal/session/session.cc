@@ -54,6 +54,9 @@ Session::Session(Protocol protocol, SessionOptions options, std::unique_ptr<Sess
     : protocol_(std::move(protocol)), options_(std::move(options)) {
   if (options_.trials >= 0) protocol_.trials = options_.trials;
   check_grasp_steps(protocol_);
+  std::vector<std::string> assignments = protocol_.behaviour_params;
+  assignments.insert(assignments.end(), options_.behaviour_params.begin(), options_.behaviour_params.end());
+  behaviours_ = behaviour_params(assignments);
   objects_ = session_objects(protocol_);
   blocks_ = session_blocks(protocol_);
   const int n_obj = static_cast<int>(objects_.size()), n_blk = static_cast<int>(blocks_.size());
@@ -301,7 +304,7 @@ void Session::run_step(const ProtocolStep& step, const TrialRef& t, std::uint64_
                        bool whole_trial_cameras) {
   const auto& object = objects_[t.object].spec;
   set_context(t, step.behaviour);
-  const BehaviourParams& bp = options_.behaviours;
+  const BehaviourParams& bp = behaviours_;
   const bool cameras = step.records(SensorKind::Rgbd) || step.records(SensorKind::Camera);
   binding_->set_cameras_active(cameras || whole_trial_cameras);
   // A recorded step starts from empty buffers; in a whole-trial recording they keep filling.

@@ -68,7 +68,9 @@ struct SessionOptions {
   std::string binding = "sim";     // "sim", "wam:emulated", "wam:IF" (make_session_binding)
   OperatorPrompt operator_prompt{};  // wam:IF: how the operator is asked to set a trial up
   wam::VirtualCanBus::Monitor wam_bus_monitor{};  // wam:emulated: sees every frame on the bus (tests)
-  BehaviourParams behaviours{};    // the behaviours' options (defaults: the thesis's values)
+  // The behaviours' options, "behaviour.field=value" (behaviour_params.h), over the protocol's own
+  // (Protocol::behaviour_params) over the defaults (the thesis's values).
+  std::vector<std::string> behaviour_params{};
   // Set: every command given to the binding and every answer read from it is appended here,
   // tagged with the trial and behaviour (robot_transcript.h); the binding sees the same calls.
   RobotTranscript* transcript = nullptr;
@@ -165,6 +167,7 @@ class Session {
 
   Protocol protocol_;
   SessionOptions options_;
+  BehaviourParams behaviours_;  // the defaults, then the protocol's, then options_'s
   sim::ExperimenterConfig experimenter_config_;
   std::vector<sim::LabelledObject> objects_;
   std::vector<sim::BlockSpec> blocks_;

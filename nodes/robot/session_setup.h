@@ -51,7 +51,7 @@ inline SessionSetup session_setup(const nlohmann::json& params,
   s.options.seed = seed >= 0 ? std::uint64_t(seed) : node_seed;
   s.options.trials = int(params.at("trials").get<std::int64_t>());
   s.options.sensor_noise = params.at("noise").get<bool>();
-  s.options.behaviours = hal::behaviour_params(params.at("behaviour_params").get<std::vector<std::string>>());
+  s.options.behaviour_params = params.at("behaviour_params").get<std::vector<std::string>>();
   return s;
 }
 

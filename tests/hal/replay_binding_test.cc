@@ -94,7 +94,7 @@ TEST(ReplayBinding, AChangedBehaviourOptionIsTheFirstDivergence) {
   SessionOptions changed;
   changed.seed = 7;
   changed.transcript = &now;
-  changed.behaviours.grasp_block.lift_height = 0.28;
+  changed.behaviour_params = {"grasp_block.lift_height=0.28"};
   Session replayed(tiny(), changed, make_replay_binding(transcript.events, {}, &now));
   try {
     run_all(replayed);
@@ -105,6 +105,35 @@ TEST(ReplayBinding, AChangedBehaviourOptionIsTheFirstDivergence) {
     EXPECT_EQ(d.details().field, "target.z");
     EXPECT_NE(std::string(d.what()).find("solve_target target.z: recorded 0.3"), std::string::npos) << d.what();
   }
+}
+
+// The protocol's behaviour_params sit between the defaults and the session's own: a session whose
+// protocol sets an option gives the commands of one that sets it itself, and the session's own
+// setting wins over its protocol's.
+TEST(ReplayBinding, TheProtocolsBehaviourOptionsApplyUnderTheSessionsOwn) {
+  Protocol lifted = tiny();
+  lifted.behaviour_params = {"grasp_block.lift_height=0.28"};
+  RobotTranscript transcript;
+  SessionOptions o;
+  o.seed = 7;
+  o.transcript = &transcript;
+  Session recorded(lifted, o);
+  run_all(recorded);
+
+  RobotTranscript now;
+  SessionOptions own;
+  own.seed = 7;
+  own.transcript = &now;
+  own.behaviour_params = {"grasp_block.lift_height=0.28"};
+  Session same(tiny(), own, make_replay_binding(transcript.events, {}, &now));
+  EXPECT_NO_THROW(run_all(same)) << "the protocol's option was not applied";
+
+  RobotTranscript again;
+  SessionOptions back = own;
+  back.transcript = &again;
+  back.behaviour_params = {"grasp_block.lift_height=" + std::to_string(GraspBlockOptions{}.lift_height)};
+  Session overridden(lifted, back, make_replay_binding(transcript.events, {}, &again));
+  EXPECT_THROW(run_all(overridden), ReplayDivergence) << "the session's own option must win over its protocol's";
 }
 
 // A Cartesian move from a posture is recorded with its posture (after the target's 12 values), and

@@ -104,6 +104,21 @@ TEST(Protocol, ZCamMountIsCheckedWithTheLineAndTheField) {
   for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
 }
 
+TEST(Protocol, BehaviourParamsAreCheckedWithTheLineAndTheField) {
+  const std::string head = "protocol: p\nobjects: ch6\nsequence: [look]\n";
+  const Protocol p =
+      load_protocol(write_protocol("options", head + "behaviour_params:\n  grasp_object.lift: 0.06\n  wave.times: 3\n"));
+  EXPECT_EQ(p.behaviour_params, (std::vector<std::string>{"grasp_object.lift=0.06", "wave.times=3"}));
+  EXPECT_TRUE(load_shipped_protocol("ch5").behaviour_params.empty());
+  const std::pair<const char*, const char*> bad[] = {
+      {"behaviour_params:\n  grasp_object.lfit: 0.06\n", ":5: behaviour_params.grasp_object.lfit: 'grasp_object.lfit=0.06': unknown"},
+      {"behaviour_params:\n  wave.period_s: 0\n", ":5: behaviour_params.wave.period_s: 'wave.period_s=0': must be > 0"},
+      {"behaviour_params:\n  wave.period_s: [1]\n", ":5: behaviour_params.wave.period_s: expected a number"},
+      {"behaviour_params: [grasp_object.lift=0.06]\n", ":4: behaviour_params: expected a mapping of behaviour.field: value"},
+  };
+  for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
+}
+
 TEST(Protocol, TheObjectGraspIsReachGraspLiftTogether) {
   const std::string head = "protocol: p\nobjects: ch5\n";
   EXPECT_NO_THROW(load_protocol(write_protocol("grasp3", head + "sequence: [reach_object, grasp_object, lift_object, shake]\n")));
