@@ -13,10 +13,12 @@ look_first: false
 colours:
   hand: {h: [158, 169], s: [110, 255], v: [60, 255]}   # the hand's magenta (sRGB hue 328 deg = 164; the candy basket is at 175, the purple bucket at 150)
 # The object is waved 6 cm above the table, not at the 15 cm chapter 5 lifts it to (the thesis
-# gives no height). From the head (0.7 m up, the object 0.6 m ahead) a block at the bottom of the
-# flower pot (15 cm deep, 17 cm across the top) is out of sight when the pot is 15 cm up: only 1 of
-# its 5 trials with a block inside had windows in which hand, block and object all depend on each
-# other, against 5 of 5 at 6 cm. Lower, the camera looks more steeply into every container.
+# gives no height): the lower it is held, the more steeply the head camera (0.7 m up, the object
+# 0.6 m ahead) looks into it. A block on a bucket's bottom is 13-22 % in its sight at 6 cm, 2-6 %
+# at 15 cm (HeadCamera.*); the deep, narrow flower pot hides its bottom either way, but of its 5
+# trials with a block inside 5 had windows in which hand, block and object all depend on each
+# other at 6 cm, 1 at 15 cm (a probe of flower_pot and red_bucket, seed 0; the block is glimpsed
+# as the pot swings).
 behaviour_params:
   grasp_object.lift: 0.06
 record_trial: [camera]        # one interaction per trial: the whole ~40 s film

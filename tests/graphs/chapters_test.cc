@@ -130,7 +130,7 @@ TEST(Chapter6, DependencyGraphStringsAndCategories) {
   EXPECT_EQ(csv_rows(out.output_dir / "occurrence.csv"), 2u);
   // Hand, block and object all depend on each other (3 edges) only while the block is inside: the
   // tennis ball and the purple block fall into the upright bucket and are waved with it, and roll or
-  // slide off the flipped one (40 and 42 such windows of 351, and none, at HEAD). A tracker, flow
+  // slide off the flipped one (42 and 36 such windows of 351, and none, at HEAD). A tracker, flow
   // cap, movement detector or G-test that broke would lose the first or blur the second.
   std::map<std::string, int> three_edge_windows;
   std::ifstream edges(out.output_dir / "dependency_edges.csv");
