@@ -168,7 +168,9 @@ TEST_P(EveryShippedObject, TakesTheBlockInWhenUprightAndIsGraspedMovedShakenFlip
   }
   EXPECT_GT(count, 0);
   // The tip-out check ran: the upright containers still held the block when the flip began.
-  if (GetParam().with_block) EXPECT_GT(tip_outs_checked, 0);
+  if (GetParam().with_block) {
+    EXPECT_GT(tip_outs_checked, 0);
+  }
   EXPECT_LE(not_handled, 1) << "objects reported grasped but left on the table";
   EXPECT_LE(off_table, 1) << "dropped objects that rolled off the table";
   EXPECT_LE(bounced_out, 1) << "blocks dropped over an upright container's centre that did not stay inside";

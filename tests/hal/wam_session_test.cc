@@ -118,9 +118,11 @@ TEST(WamSession, Chapter5TrialOnWamEmulatedMatchesSim) {
   }
   EXPECT_TRUE(sim.interactions[1].truth.block_inside) << "the seed's drop should land inside on sim (see the header)";
   EXPECT_FALSE(held) << "the trial ran through its drop";
-  for (std::size_t i = 0; i < sim.interactions.size(); ++i)
-    if (sim.interactions[i].behaviour == "flip")
+  for (std::size_t i = 0; i < sim.interactions.size(); ++i) {
+    if (sim.interactions[i].behaviour == "flip") {
       EXPECT_FALSE(sim.interactions[i].truth.block_inside) << "the flip did not tip the block out";
+    }
+  }
 
   ASSERT_NE(driver, nullptr);
   EXPECT_FALSE(driver->fault().has_value()) << *driver->fault();
