@@ -14,9 +14,9 @@ import unittest
 SCRIPT = sys.argv.pop(1) if len(sys.argv) > 1 else "scripts/reproducing-tables"
 
 
-def write_run(folder, summary, wall_s):
+def write_run(folder, summary, wall_s, program="grounded"):
     folder.mkdir(parents=True, exist_ok=True)
-    provenance = {"command_line": ["grounded", "run", "x.yaml"], "params": {"trials": 1}, "seed": 0,
+    provenance = {"command_line": [program, "run", "x.yaml"], "params": {"trials": 1}, "seed": 0,
                   "wall_s": wall_s, "sim_s": 10.0, "host": "test", "threads": 2}
     (folder / "results.json").write_text(json.dumps({"summary": summary, "provenance": provenance}))
 
@@ -57,6 +57,12 @@ class ReproducingTables(unittest.TestCase):
         self.assertIn("2 (plant_basket/flipped, brown_bucket)", again)
         self.assertTrue(again.startswith("# Title\n\n<!-- tables:begin -->\n### Chapter 4"))
         self.assertTrue(again.endswith("<!-- tables:end -->\n\nprose\n"))
+
+    def test_a_copy_of_the_binary_is_shown_as_the_builds(self):
+        write_run(self.dir / "ch6", CH6, 200.0, program="/tmp/frozen/bin/grounded")
+        text = self.run_script("--ch6", str(self.dir / "ch6"))
+        self.assertIn("Run: `build/bin/grounded run x.yaml`", text)
+        self.assertNotIn("/tmp/frozen", text)
 
     def test_a_missing_marker_is_an_error_naming_the_file(self):
         write_run(self.dir / "ch6", CH6, 200.0)
