@@ -82,22 +82,34 @@ TEST(ReplayBinding, RecordingChangesNothingAndTheReplayCollectsTheSameInteractio
   EXPECT_EQ(replayed.progress().sim_seconds, recorded.progress().sim_seconds);
 }
 
-TEST(ReplayBinding, AChangedBehaviourOptionIsTheFirstDivergence) {
+// The robot transcript of a seed-7 session of `protocol` with the session's own behaviour options.
+std::vector<RobotEvent> record_commands(const Protocol& protocol, std::vector<std::string> behaviour_params = {}) {
   RobotTranscript transcript;
   SessionOptions o;
   o.seed = 7;
   o.transcript = &transcript;
-  Session recorded(tiny(), o);
+  o.behaviour_params = std::move(behaviour_params);
+  Session recorded(protocol, o);
   run_all(recorded);
+  return transcript.events;
+}
 
+// Runs the same session on the replay of `recorded`; throws ReplayDivergence where a command differs.
+void replay_commands(const std::vector<RobotEvent>& recorded, const Protocol& protocol,
+                     std::vector<std::string> behaviour_params) {
   RobotTranscript now;
-  SessionOptions changed;
-  changed.seed = 7;
-  changed.transcript = &now;
-  changed.behaviour_params = {"grasp_block.lift_height=0.28"};
-  Session replayed(tiny(), changed, make_replay_binding(transcript.events, {}, &now));
+  SessionOptions o;
+  o.seed = 7;
+  o.transcript = &now;
+  o.behaviour_params = std::move(behaviour_params);
+  Session replayed(protocol, o, make_replay_binding(recorded, {}, &now));
+  run_all(replayed);
+}
+
+TEST(ReplayBinding, AChangedBehaviourOptionIsTheFirstDivergence) {
+  const std::vector<RobotEvent> recorded = record_commands(tiny());
   try {
-    run_all(replayed);
+    replay_commands(recorded, tiny(), {"grasp_block.lift_height=0.28"});
     FAIL() << "no divergence";
   } catch (const ReplayDivergence& d) {
     EXPECT_EQ(d.details().recorded.behaviour, "grasp_block");
@@ -113,27 +125,11 @@ TEST(ReplayBinding, AChangedBehaviourOptionIsTheFirstDivergence) {
 TEST(ReplayBinding, TheProtocolsBehaviourOptionsApplyUnderTheSessionsOwn) {
   Protocol lifted = tiny();
   lifted.behaviour_params = {"grasp_block.lift_height=0.28"};
-  RobotTranscript transcript;
-  SessionOptions o;
-  o.seed = 7;
-  o.transcript = &transcript;
-  Session recorded(lifted, o);
-  run_all(recorded);
-
-  RobotTranscript now;
-  SessionOptions own;
-  own.seed = 7;
-  own.transcript = &now;
-  own.behaviour_params = {"grasp_block.lift_height=0.28"};
-  Session same(tiny(), own, make_replay_binding(transcript.events, {}, &now));
-  EXPECT_NO_THROW(run_all(same)) << "the protocol's option was not applied";
-
-  RobotTranscript again;
-  SessionOptions back = own;
-  back.transcript = &again;
-  back.behaviour_params = {"grasp_block.lift_height=" + std::to_string(GraspBlockOptions{}.lift_height)};
-  Session overridden(lifted, back, make_replay_binding(transcript.events, {}, &again));
-  EXPECT_THROW(run_all(overridden), ReplayDivergence) << "the session's own option must win over its protocol's";
+  const std::vector<RobotEvent> recorded = record_commands(lifted);
+  EXPECT_NO_THROW(replay_commands(recorded, tiny(), {"grasp_block.lift_height=0.28"}))
+      << "the protocol's option was not applied";
+  EXPECT_THROW(replay_commands(recorded, lifted, {"grasp_block.lift_height=0.3"}), ReplayDivergence)
+      << "the session's own option must win over its protocol's";
 }
 
 // A Cartesian move from a posture is recorded with its posture (after the target's 12 values), and

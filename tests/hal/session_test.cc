@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <utility>
 
 #include "hal/session/protocol.h"
 #include "hal/session/session.h"
@@ -26,6 +28,14 @@ std::string error_of(const std::string& text) {
     return e.what();
   }
   return "";
+}
+
+// Each {text, want}: the protocol head + text fails to load with an error containing want.
+void expect_errors(const std::string& head, std::initializer_list<std::pair<const char*, const char*>> bad) {
+  for (const auto& [text, want] : bad) {
+    const std::string error = error_of(head + text);
+    EXPECT_NE(error.find(want), std::string::npos) << error;
+  }
 }
 
 TEST(Protocol, ShippedProtocolsLoad) {
@@ -73,14 +83,13 @@ TEST(Protocol, DropSquareWidthForTheUniformKinds) {
   EXPECT_DOUBLE_EQ(drop_points(p.drop_points, object).half_extent_m, 0.15);
   EXPECT_DOUBLE_EQ(drop_points(load_shipped_protocol("ch4").drop_points, object).half_extent_m, 0.20) << "the thesis's 40 cm";
   EXPECT_DOUBLE_EQ(drop_points(load_shipped_protocol("ch6").drop_points, object).half_extent_m, 0.05) << "and 10 cm";
-  const std::pair<const char*, const char*> bad[] = {
+  expect_errors(head, {
       {"drop_points: {kind: ch5, width: 0.3}\n", ":4: drop_points.width: only for kinds ch4 and ch6"},
       {"drop_points: {kind: ch4, sd_per_width: 0.3}\n", ":4: drop_points.sd_per_width: only for kind ch5"},
       {"drop_points: {kind: ch4, widht: 0.3}\n", ":4: drop_points.widht: unknown key"},
       {"drop_points: {kind: ch6, width: 0}\n", ":4: drop_points.width: must be a side in metres"},
       {"drop_points: {kind: ch6, width: wide}\n", ":4: drop_points.width: expected a number (metres), got 'wide'"},
-  };
-  for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
+  });
 }
 
 TEST(Protocol, ZCamMountIsCheckedWithTheLineAndTheField) {
@@ -91,7 +100,7 @@ TEST(Protocol, ZCamMountIsCheckedWithTheLineAndTheField) {
   EXPECT_EQ(p.zcam->look_at, Eigen::Vector3d(0.55, -0.1, 0));
   EXPECT_EQ(p.zcam_line, 4);
   EXPECT_FALSE(load_shipped_protocol("ch5").zcam.has_value()) << "chapter 5's ZCam is on the robot's head";
-  const std::pair<const char*, const char*> bad[] = {
+  expect_errors(head, {
       {"zcam: {eye: [1, 0, 1]}\n", ":4: zcam.look_at: missing"},
       {"zcam: {eye: [1, 0], look_at: [0, 0, 0]}\n", ":4: zcam.eye: expected [x, y, z] in metres"},
       {"zcam: {eye: [1, 0, up], look_at: [0, 0, 0]}\n", ":4: zcam.eye[2]: expected a number, got 'up'"},
@@ -100,8 +109,7 @@ TEST(Protocol, ZCamMountIsCheckedWithTheLineAndTheField) {
       {"zcam: {eye: [0.5, 0, 1], look_at: [0.5, 0.01, 1]}\n", ":4: zcam.look_at: must be at least 5 cm from the eye"},
       {"zcam: {eye: [1, 0, 1], look_at: [0, 0, 0], fov: 60}\n", ":4: zcam.fov: unknown key (eye, look_at)"},
       {"zcam: [1, 0, 1]\n", ":4: zcam: expected {eye: [x, y, z], look_at: [x, y, z]}"},
-  };
-  for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
+  });
 }
 
 TEST(Protocol, BehaviourParamsAreCheckedWithTheLineAndTheField) {
@@ -110,25 +118,23 @@ TEST(Protocol, BehaviourParamsAreCheckedWithTheLineAndTheField) {
       load_protocol(write_protocol("options", head + "behaviour_params:\n  grasp_object.lift: 0.06\n  wave.times: 3\n"));
   EXPECT_EQ(p.behaviour_params, (std::vector<std::string>{"grasp_object.lift=0.06", "wave.times=3"}));
   EXPECT_TRUE(load_shipped_protocol("ch5").behaviour_params.empty());
-  const std::pair<const char*, const char*> bad[] = {
+  expect_errors(head, {
       {"behaviour_params:\n  grasp_object.lfit: 0.06\n", ":5: behaviour_params.grasp_object.lfit: 'grasp_object.lfit=0.06': unknown"},
       {"behaviour_params:\n  wave.period_s: 0\n", ":5: behaviour_params.wave.period_s: 'wave.period_s=0': must be > 0"},
       {"behaviour_params:\n  wave.period_s: [1]\n", ":5: behaviour_params.wave.period_s: expected a number"},
       {"behaviour_params: [grasp_object.lift=0.06]\n", ":4: behaviour_params: expected a mapping of behaviour.field: value"},
-  };
-  for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
+  });
 }
 
 TEST(Protocol, TheObjectGraspIsReachGraspLiftTogether) {
   const std::string head = "protocol: p\nobjects: ch5\n";
   EXPECT_NO_THROW(load_protocol(write_protocol("grasp3", head + "sequence: [reach_object, grasp_object, lift_object, shake]\n")));
-  const std::pair<const char*, const char*> bad[] = {
+  expect_errors(head, {
       {"sequence: [grasp_object, move_right]\n", ":3: sequence[0]: grasp_object: the object grasp is reach_object, grasp_object, lift_object"},
       {"sequence: [reach_object, grasp_object, move_right]\n", ":3: sequence[0]: reach_object:"},
       {"sequence:\n  - reach_object\n  - lift_object\n", ":4: sequence[0]: reach_object:"},
       {"sequence:\n  - look\n  - lift_object\n", ":5: sequence[1]: lift_object:"},
-  };
-  for (const auto& [text, want] : bad) EXPECT_NE(error_of(head + text).find(want), std::string::npos) << error_of(head + text);
+  });
   Protocol code = load_shipped_protocol("ch5");
   code.file.clear();
   code.sequence.erase(code.sequence.begin() + 3);  // reach_object
