@@ -1,9 +1,11 @@
 #include "hal/session/behaviour_params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <stdexcept>
+#include <string_view>
 
 namespace grounded::hal {
 namespace {
@@ -56,6 +58,25 @@ const std::vector<Field>& fields() {
   return all;
 }
 
+// What to offer for a name that is no field: the fields of its behaviour where the part before
+// the dot names one (a misspelt field), else the behaviours that have fields. Either list is short
+// enough to read, where all ~50 fields were not.
+std::string fields_near(const std::string& name) {
+  const std::string behaviour = name.substr(0, name.find('.'));
+  auto behaviour_of = [](const Field& f) { return std::string_view(f.name).substr(0, std::string_view(f.name).find('.')); };
+  std::string mine;
+  std::vector<std::string_view> behaviours;
+  for (const Field& f : fields()) {
+    const std::string_view b = behaviour_of(f);
+    if (b == behaviour) mine += (mine.empty() ? "" : ", ") + std::string(std::string_view(f.name).substr(b.size() + 1));
+    if (std::find(behaviours.begin(), behaviours.end(), b) == behaviours.end()) behaviours.push_back(b);
+  }
+  if (!mine.empty()) return behaviour + "'s fields: " + mine;
+  std::string those;
+  for (const std::string_view b : behaviours) those += (those.empty() ? "" : ", ") + std::string(b);
+  return "no behaviour '" + behaviour + "' has fields; those that do: " + those;
+}
+
 }  // namespace
 
 std::vector<std::string> behaviour_param_names() {
@@ -74,11 +95,7 @@ void set_behaviour_param(BehaviourParams& params, const std::string& assignment)
   const Field* field = nullptr;
   for (const Field& f : fields())
     if (name == f.name) field = &f;
-  if (!field) {
-    std::string all;
-    for (const Field& f : fields()) all += (all.empty() ? "" : ", ") + std::string(f.name);
-    fail("unknown behaviour field '" + name + "' (" + all + ")");
-  }
+  if (!field) fail("unknown behaviour field '" + name + "' (" + fields_near(name) + ")");
   const std::string text = assignment.substr(eq + 1);
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);

@@ -170,12 +170,22 @@ TEST(ReplayBinding, BehaviourParamsAreCheckedByName) {
   BehaviourParams p = behaviour_params({"shake.duration_s=3", "wave.times=2"});
   EXPECT_EQ(p.shake.duration_s, 3.0);
   EXPECT_EQ(p.wave.times, 2);
-  try {
-    set_behaviour_param(p, "shake.length=3");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown behaviour field 'shake.length' ("), std::string::npos) << e.what();
-  }
+  auto error_of = [&](const std::string& assignment) {
+    try {
+      set_behaviour_param(p, assignment);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // A misspelt field lists its behaviour's fields, a misspelt behaviour the behaviours with fields.
+  EXPECT_EQ(error_of("shake.length=3"),
+            "behaviour_params: 'shake.length=3': unknown behaviour field 'shake.length' (shake's fields: duration_s, "
+            "frequency_hz, shoulder_amplitude, wrist_amplitude, command_period_s)");
+  EXPECT_EQ(error_of("shaek.duration_s=3"),
+            "behaviour_params: 'shaek.duration_s=3': unknown behaviour field 'shaek.duration_s' (no behaviour 'shaek' "
+            "has fields; those that do: grasp_block, position_above, drop_block, push, grasp_object, move_right, shake, "
+            "flip, drop_object, wave)");
   EXPECT_THROW(set_behaviour_param(p, "shake.duration_s=fast"), std::invalid_argument);
   EXPECT_THROW(set_behaviour_param(p, "wave.times=1.5"), std::invalid_argument);
 }

@@ -119,7 +119,9 @@ TEST(Protocol, BehaviourParamsAreCheckedWithTheLineAndTheField) {
   EXPECT_EQ(p.behaviour_params, (std::vector<std::string>{"grasp_object.lift=0.06", "wave.times=3"}));
   EXPECT_TRUE(load_shipped_protocol("ch5").behaviour_params.empty());
   expect_errors(head, {
-      {"behaviour_params:\n  grasp_object.lfit: 0.06\n", ":5: behaviour_params.grasp_object.lfit: 'grasp_object.lfit=0.06': unknown"},
+      {"behaviour_params:\n  grasp_object.lfit: 0.06\n", ":5: behaviour_params.grasp_object.lfit: 'grasp_object.lfit=0.06': unknown behaviour field "
+                                                 "'grasp_object.lfit' (grasp_object's fields: rim_inset, grasp_above_rim, "
+                                                 "approach_above, lift, "},
       {"behaviour_params:\n  wave.period_s: 0\n", ":5: behaviour_params.wave.period_s: 'wave.period_s=0': must be > 0"},
       {"behaviour_params:\n  wave.period_s: [1]\n", ":5: behaviour_params.wave.period_s: expected a number"},
       {"behaviour_params: [grasp_object.lift=0.06]\n", ":4: behaviour_params: expected a mapping of behaviour.field: value"},
