@@ -14,9 +14,10 @@ import unittest
 SCRIPT = sys.argv.pop(1) if len(sys.argv) > 1 else "scripts/reproducing-tables"
 
 
-def write_run(folder, summary, wall_s, program="grounded"):
+def write_run(folder, summary, wall_s, program="grounded", graph="x.yaml", seed=0, sets=()):
     folder.mkdir(parents=True, exist_ok=True)
-    provenance = {"command_line": [program, "run", "x.yaml"], "params": {"trials": 1}, "seed": 0,
+    command = [program, "run", graph, "--seed", str(seed)] + [x for a in sets for x in ("--set", a)]
+    provenance = {"command_line": command, "params": {"trials": 1}, "seed": seed, "graph_file": graph,
                   "wall_s": wall_s, "sim_s": 10.0, "host": "test", "threads": 2}
     (folder / "results.json").write_text(json.dumps({"summary": summary, "provenance": provenance}))
 
@@ -61,7 +62,7 @@ class ReproducingTables(unittest.TestCase):
     def test_a_copy_of_the_binary_is_shown_as_the_builds(self):
         write_run(self.dir / "ch6", CH6, 200.0, program="/tmp/frozen/bin/grounded")
         text = self.run_script("--ch6", str(self.dir / "ch6"))
-        self.assertIn("Run: `build/bin/grounded run x.yaml`", text)
+        self.assertIn("Run: `build/bin/grounded run x.yaml --seed 0`", text)
         self.assertNotIn("/tmp/frozen", text)
 
     def test_a_missing_marker_is_an_error_naming_the_file(self):
@@ -72,6 +73,39 @@ class ReproducingTables(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn(str(self.doc), r.stderr)
         self.assertIn("<!-- tables:begin -->", r.stderr)
+
+    def write_ch6_tables(self, folder, three_edge_windows):
+        """dependency_edges.csv with the given count of 3-edge windows per trial (of 30 windows),
+        and the objects' truth as eval.WriteTruth writes it."""
+        lines = ["item,object,trial,block,behaviour,row,edges"]
+        for item, n in three_edge_windows.items():
+            obj = item.rsplit("/", 1)[0]
+            lines += [f"{item},{obj},0,cube,trial,{k},{3 if k < n else 2}" for k in range(30)]
+        (folder / "dependency_edges.csv").write_text("\n".join(lines) + "\n")
+        (folder / "truth.csv").write_text("item,class\npot,container\npot/flipped,non-container\n")
+
+    def test_runs_tables_have_a_row_per_run_with_its_settings(self):
+        self.doc.write_text("# T\n\n<!-- seeds:begin -->\nold\n<!-- seeds:end -->\n\nprose\n")
+        write_run(self.dir / "s0", CH6, 700.0, graph="graphs/ch6_dependency.yaml", seed=0)
+        write_run(self.dir / "s1", dict(CH6, misclassified=[]), 300.0, graph="graphs/ch6_dependency.yaml", seed=1,
+                  sets=["flow=dis"])
+        # Two container trials (20 and 19 windows with 3 edges: only the first counts) and a flipped one.
+        self.write_ch6_tables(self.dir / "s0", {"pot/0": 20, "pot/1": 19, "pot/flipped/0": 25})
+        text = self.run_script("--runs", "seeds", str(self.dir / "s0"), str(self.dir / "s1"))
+        self.assertNotIn("old", text)
+        self.assertTrue(text.endswith("<!-- seeds:end -->\n\nprose\n"))
+        rows = [line for line in text.splitlines() if line.startswith("| `")]
+        self.assertEqual(len(rows), 2)
+        self.assertIn("| – | 0 | defaults | 700 s | 2 | 1 (brown_bucket) | 0.90 | 1 of 2 / 1 of 1 |", rows[0])
+        self.assertIn("| – | 1 | `flow=dis` | 300 s | 2 | 0 | 0.90 | – |", rows[1])  # no dependency_edges.csv
+
+    def test_runs_of_two_chapters_in_one_table_are_an_error(self):
+        write_run(self.dir / "a", CH4, 100.0, graph="graphs/ch4_push.yaml")
+        write_run(self.dir / "b", CH6, 100.0, graph="graphs/ch6_dependency.yaml")
+        r = subprocess.run([sys.executable, SCRIPT, "--runs", "g", str(self.dir / "a"), str(self.dir / "b")],
+                           capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("one chapter a table", r.stderr)
 
 
 if __name__ == "__main__":
