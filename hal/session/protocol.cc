@@ -179,8 +179,12 @@ Protocol load_protocol(const std::string& path) {
     throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) fail(path, root, "protocol", "expected a mapping");
-  for (const auto& kv : root)
-    if (!kTopKeys.count(kv.first.Scalar())) fail(path, kv.first, kv.first.Scalar(), "unknown key");
+  for (const auto& kv : root) {
+    if (kTopKeys.count(kv.first.Scalar())) continue;
+    std::string keys;
+    for (const auto& k : kTopKeys) keys += (keys.empty() ? "" : ", ") + k;
+    fail(path, kv.first, kv.first.Scalar(), "unknown key (the keys: " + keys + ")");
+  }
   Protocol p;
   p.file = path;
   if (!root["protocol"]) fail(path, root, "protocol", "missing (the protocol's name)");

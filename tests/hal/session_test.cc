@@ -68,7 +68,10 @@ TEST(Protocol, ErrorsNameTheLineAndTheField) {
   EXPECT_NE(error_of(head + "trials: many\nsequence: [look]\n").find(":3: trials: expected an integer"), std::string::npos);
   EXPECT_NE(error_of(head + "sequence:\n  - {behaviour: shake, record: [smell]}\n").find(":4: sequence[0].record[0]: unknown sensor 'smell'"),
             std::string::npos);
-  EXPECT_NE(error_of(head + "sequnce: [look]\n").find(":3: sequnce: unknown key"), std::string::npos);
+  const std::string misspelt = error_of(head + "sequnce: [look]\n");
+  EXPECT_NE(misspelt.find(":3: sequnce: unknown key (the keys: behaviour_params, blocks, colours,"), std::string::npos)
+      << misspelt;
+  EXPECT_NE(misspelt.find(", sequence, "), std::string::npos) << misspelt;
   EXPECT_NE(error_of("objects: ch5\nsequence: [look]\n").find("protocol: missing"), std::string::npos);
   EXPECT_NE(error_of(head + "sequence: [look]\ncolours: {block: {h: [0, 200]}}\n").find("colours.block.h: bounds must lie in 0..179"),
             std::string::npos);
