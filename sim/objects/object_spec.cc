@@ -11,12 +11,17 @@
 namespace grounded::sim {
 namespace {
 
-YAML::Node load_yaml(const std::string& path) {
+YAML::Node load_yaml(const std::string& path, const char* kind) {
+  YAML::Node root;
   try {
-    return YAML::LoadFile(path);
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(path + ": cannot read the " + kind + " file");
   } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("object file '" + path + "': " + e.what());
+    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
+  if (!root.IsMap()) throw std::invalid_argument(path + ": expected a mapping (the " + kind + " file's keys)");
+  return root;
 }
 
 // A size: one number (diameter / cube side) or a list of `dims` numbers.
@@ -48,16 +53,15 @@ Eigen::Vector3f colour(const YAML::Node& n, const std::string& where) {
     throw std::invalid_argument(where + ": field 'colour' must be [r, g, b]");
   Eigen::Vector3f c;
   for (int i = 0; i < 3; ++i) {
-    c[i] = n["colour"][i].as<float>();
+    try {
+      c[i] = n["colour"][i].as<float>();
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument(where + ": field 'colour' entry " + std::to_string(i) + " is not a number");
+    }
     if (!(c[i] >= 0 && c[i] <= 1))
       throw std::invalid_argument(where + ": field 'colour' entry " + std::to_string(i) + " must be in 0..1");
   }
   return c;
-}
-
-std::string text(const YAML::Node& n, const std::string& where, const char* key) {
-  if (!n[key]) throw std::invalid_argument(where + ": missing field '" + key + "'");
-  return n[key].as<std::string>();
 }
 
 Label parse_label(const std::string& s, const std::string& where) {
@@ -69,31 +73,41 @@ Label parse_label(const std::string& s, const std::string& where) {
 }  // namespace
 
 std::vector<LabelledObject> load_object_set(const std::string& path) {
-  const YAML::Node root = load_yaml(path);
-  const std::string file = "object file '" + path + "'";
-  const std::string set = text(root, file, "set");
+  const YAML::Node root = load_yaml(path, "object set");
+  yaml_known_keys(root, path, "object set", {"set", "description", "poses", "labels", "objects"});
+  const std::string set = yaml_text(root, path, "set");
   if (!root["objects"] || !root["objects"].IsSequence())
-    throw std::invalid_argument(file + ": missing list 'objects'");
+    throw std::invalid_argument(path + ": missing list 'objects'");
   std::vector<std::string> poses{"upright"};
-  if (root["poses"]) poses = root["poses"].as<std::vector<std::string>>();
-  if (!root["labels"]) throw std::invalid_argument(file + ": missing map 'labels' (pose -> label)");
+  if (root["poses"])
+    poses = yaml_as<std::vector<std::string>>(root, yaml_where(path, root["poses"], "poses"), "poses",
+                                              "a list of poses (upright, flipped)");
+  if (!root["labels"] || !root["labels"].IsMap())
+    throw std::invalid_argument(path + ": missing map 'labels' (pose -> label)");
+  const std::string labels_at = yaml_where(path, root["labels"], "labels");
 
   std::vector<LabelledObject> out;
   for (const std::string& pose : poses) {
     if (pose != "upright" && pose != "flipped")
-      throw std::invalid_argument(file + ": pose must be 'upright' or 'flipped', got '" + pose + "'");
-    if (!root["labels"][pose]) throw std::invalid_argument(file + ": no label for pose '" + pose + "'");
-    const Label label = parse_label(root["labels"][pose].as<std::string>(), file + ", labels");
+      throw std::invalid_argument(yaml_where(path, root["poses"], "poses") + ": pose must be 'upright' or 'flipped', got '" +
+                                  pose + "'");
+    if (!root["labels"][pose]) throw std::invalid_argument(labels_at + ": no label for pose '" + pose + "'");
+    const Label label = parse_label(yaml_text(root["labels"], labels_at, pose.c_str()), labels_at);
     int row = 0;
     for (const YAML::Node& n : root["objects"]) {
-      const std::string where = file + ", object " + std::to_string(row++);
+      const std::string where = yaml_where(path, n, "object " + std::to_string(row++));
+      if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping of the object's fields");
       ObjectSpec s;
-      s.base_name = text(n, where, "name");
-      const std::string w = file + ", object '" + s.base_name + "'";
+      s.base_name = yaml_text(n, where, "name");
+      const std::string what = "object '" + s.base_name + "'";
+      const std::string w = yaml_where(path, n, what);
+      yaml_known_keys(n, path, what,
+                      {"name", "shape", "top", "bottom", "height", "wall", "base", "mass", "material", "colour",
+                       "open_top", "wall_segments"});
       s.name = pose == "upright" ? s.base_name : s.base_name + "/" + pose;
       s.set = set;
       s.pose = pose == "upright" ? Pose::Upright : Pose::Flipped;
-      const std::string shape = text(n, w, "shape");
+      const std::string shape = yaml_text(n, w, "shape");
       if (shape == "round") s.profile = Profile::Round;
       else if (shape == "rectangular") s.profile = Profile::Rectangular;
       else throw std::invalid_argument(w + ": field 'shape' must be 'round' or 'rectangular', got '" + shape + "'");
@@ -104,10 +118,10 @@ std::vector<LabelledObject> load_object_set(const std::string& path) {
       s.wall = yaml_positive(n, w, "wall");
       s.base = yaml_positive(n, w, "base");
       s.mass = yaml_positive(n, w, "mass");
-      s.material = text(n, w, "material");
+      s.material = yaml_text(n, w, "material");
       s.rgb = colour(n, w);
-      if (n["open_top"]) s.open_top = n["open_top"].as<bool>();
-      if (n["wall_segments"]) s.wall_segments = n["wall_segments"].as<int>();
+      if (n["open_top"]) s.open_top = yaml_as<bool>(n, w, "open_top", "true or false");
+      if (n["wall_segments"]) s.wall_segments = yaml_as<int>(n, w, "wall_segments", "a whole number");
       if (s.wall_segments < 6) throw std::invalid_argument(w + ": field 'wall_segments' must be >= 6");
       const double min_side = std::min(s.top.minCoeff(), s.bottom.minCoeff());
       if (2 * s.wall >= min_side) throw std::invalid_argument(w + ": field 'wall' leaves no inside");
@@ -123,16 +137,21 @@ std::vector<LabelledObject> load_shipped_object_set(const std::string& set_name)
 }
 
 std::vector<BlockSpec> load_blocks(const std::string& path) {
-  const YAML::Node root = load_yaml(path);
-  const std::string file = "block file '" + path + "'";
+  const YAML::Node root = load_yaml(path, "block");
+  yaml_known_keys(root, path, "block set", {"set", "description", "blocks"});
   if (!root["blocks"] || !root["blocks"].IsSequence())
-    throw std::invalid_argument(file + ": missing list 'blocks'");
+    throw std::invalid_argument(path + ": missing list 'blocks'");
   std::vector<BlockSpec> out;
+  int row = 0;
   for (const YAML::Node& n : root["blocks"]) {
+    const std::string where = yaml_where(path, n, "block " + std::to_string(row++));
+    if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping of the block's fields");
     BlockSpec b;
-    b.name = text(n, file, "name");
-    const std::string w = file + ", block '" + b.name + "'";
-    const std::string shape = text(n, w, "shape");
+    b.name = yaml_text(n, where, "name");
+    const std::string what = "block '" + b.name + "'";
+    const std::string w = yaml_where(path, n, what);
+    yaml_known_keys(n, path, what, {"name", "shape", "size", "mass", "material", "colour"});
+    const std::string shape = yaml_text(n, w, "shape");
     if (shape == "box") {
       b.shape = BlockShape::Box;
       b.size = sizes(n, w, "size", 3);
@@ -143,7 +162,7 @@ std::vector<BlockSpec> load_blocks(const std::string& path) {
       throw std::invalid_argument(w + ": field 'shape' must be 'box' or 'sphere', got '" + shape + "'");
     }
     b.mass = yaml_positive(n, w, "mass");
-    b.material = text(n, w, "material");
+    b.material = yaml_text(n, w, "material");
     b.rgb = colour(n, w);
     out.push_back(b);
   }

@@ -22,17 +22,24 @@ MaterialTable MaterialTable::load(const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(path + ": cannot read the materials file");
   } catch (const YAML::Exception& e) {
-    throw std::invalid_argument("materials file '" + path + "': " + e.what());
+    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
-  if (!root["materials"] || !root["materials"].IsMap())
-    throw std::invalid_argument("materials file '" + path + "': missing map 'materials'");
+  if (!root.IsMap() || !root["materials"] || !root["materials"].IsMap())
+    throw std::invalid_argument(path + ": missing map 'materials'");
+  yaml_known_keys(root, path, "materials file", {"description", "materials"});
   MaterialTable table;
   for (const auto& entry : root["materials"]) {
     Material m;
     m.name = entry.first.as<std::string>();
     const YAML::Node& n = entry.second;
-    const std::string where = "materials file '" + path + "', material '" + m.name + "'";
+    const std::string what = "material '" + m.name + "'";
+    const std::string where = yaml_where(path, entry.first, what);
+    if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping of the material's fields");
+    yaml_known_keys(n, path, what, {"friction", "restitution", "density", "stiffness", "damping", "sound"});
+    yaml_known_keys(n["sound"], path, what + ", sound", {"f0_hz", "damping", "gain", "modes"});
     m.friction = yaml_positive(n, where, "friction", true);
     m.restitution = yaml_positive(n, where, "restitution", true);
     if (m.restitution > 1) throw std::invalid_argument(where + ": field 'restitution' must be <= 1");

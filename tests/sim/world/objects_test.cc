@@ -87,6 +87,64 @@ TEST(ObjectSets, BadFilesNameTheField) {
   EXPECT_NE(message(m.replace(m.find("colour: [1, 0, 0]"), 17, "colour: [1, 0]")).find("'colour'"), std::string::npos);
 }
 
+// Every message starts with the file and the line of the object, and a misspelt field is an
+// error (left alone, an optional one would silently keep its default).
+TEST(ObjectSets, BadFilesNameTheLineAndTheField) {
+  const std::string head = "set: t\nposes: [upright]\nlabels: {upright: container}\nobjects:\n";
+  const std::string good = "  - {name: b, shape: round, height: 0.2, top: 0.2, bottom: 0.2, wall: 0.01, base: 0.01, mass: 0.3, material: plastic, colour: [1, 0, 0]}\n";
+  const std::string path = write_temp("sim_bad_line.yaml", "");
+  auto message = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      load_object_set(path);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string m = good;
+    return head + good + m.replace(m.find(from), from.size(), to);
+  };
+  EXPECT_EQ(message(with("wall: 0.01", "wal: 0.01")),
+            path + ":6: object 'b': unknown field 'wal' (the fields: name, shape, top, bottom, height, wall, base, "
+                   "mass, material, colour, open_top, wall_segments)");
+  EXPECT_EQ(message(with("base: 0.01, ", "")), path + ":6: object 'b': missing field 'base'");
+  EXPECT_EQ(message(with("colour: [1, 0, 0]", "colour: [1, red, 0]")),
+            path + ":6: object 'b': field 'colour' entry 1 is not a number");
+  EXPECT_EQ(message(with("mass: 0.3", "mass: 0.3, wall_segments: many")),
+            path + ":6: object 'b': field 'wall_segments' must be a whole number");
+  EXPECT_EQ(message("sett: t\n" + head.substr(7) + good),
+            path + ":1: object set: unknown field 'sett' (the fields: set, description, poses, labels, objects)");
+  EXPECT_EQ(message(head + "  - [b, round]\n"), path + ":5: object 0: expected a mapping of the object's fields");
+  EXPECT_EQ(message(head + good + "  - {name: [c]}\n"), path + ":6: object 1: field 'name' must be text");
+  EXPECT_EQ(message("objects: [\n"), path + ":2: end of sequence flow not found");
+}
+
+TEST(ObjectSets, BadBlockAndMaterialFilesNameTheLineAndTheField) {
+  const std::string blocks = write_temp("sim_bad_blocks.yaml",
+                                        "set: blocks\nblocks:\n  - {name: cube, shape: box, size: 0.05, mass: 0.05, "
+                                        "material: foam, color: [1, 0, 0]}\n");
+  try {
+    load_blocks(blocks);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), blocks + ":3: block 'cube': unknown field 'color' (the fields: name, shape, size, "
+                                              "mass, material, colour)");
+  }
+  const std::string materials = write_temp("sim_bad_materials.yaml",
+                                           "materials:\n  foam: {friction: 0.7, restitution: 0.1, density: 30, "
+                                           "stiffness: 5.0e4, damping: 1.0e3,\n"
+                                           "         sound: {f0_hz: 200, damping: 500, gain: 0.1, mode: 3}}\n");
+  try {
+    MaterialTable::load(materials);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), materials + ":3: material 'foam', sound: unknown field 'mode' (the fields: f0_hz, "
+                                                 "damping, gain, modes)");
+  }
+}
+
 TEST(Shell, RoundBucketIsBottomPlusOverlappingWalls) {
   ObjectSpec s;
   s.top = {0.30, 0.30};
