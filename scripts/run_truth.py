@@ -30,6 +30,13 @@ def session_params(results):
     return {}
 
 
+def session_node_ids(results):
+    """The ids of the run's hal.Session nodes (their node time is mostly waiting for trials)."""
+    graph = yaml.safe_load(results.get("provenance", {}).get("graph_text", "") or "{}") or {}
+    return {node.get("id") for node in graph.get("nodes", []) or []
+            if isinstance(node, dict) and node.get("type") == "hal.Session"}
+
+
 def names_a_file(ref):
     return "/" in ref or ".yaml" in ref  # as hal/session/protocol.cc decides
 

@@ -99,6 +99,19 @@ class ReproducingTables(unittest.TestCase):
         self.assertIn("| – | 0 | defaults | 700 s | 2 | 1 (brown_bucket) | 0.90 | 1 of 2 / 1 of 1 |", rows[0])
         self.assertIn("| – | 1 | `flow=dis` | 300 s | 2 | 0 | 0.90 | – |", rows[1])  # no dependency_edges.csv
 
+    def test_times_tables_name_the_busiest_nodes_but_not_the_session(self):
+        self.doc.write_text("<!-- t:begin -->\n<!-- t:end -->\n")
+        write_run(self.dir / "r", CH6, 700.0, graph="graphs/ch6_dependency.yaml")
+        results = json.loads((self.dir / "r" / "results.json").read_text())
+        results["provenance"].update({
+            "cpu_s": {"workers": 250.0, "graph_process": 1000.0},
+            "graph_text": "nodes:\n  - {id: robot, type: hal.Session}\n  - {id: flow_cap, type: vision.FlowCap}\n",
+            "node_time": {"robot": {"calls": 1, "seconds": 690.0}, "flow_cap": {"calls": 9, "seconds": 600.4},
+                          "track": {"calls": 9, "seconds": 50.0}, "write": {"calls": 1, "seconds": 0.1}}})
+        (self.dir / "r" / "results.json").write_text(json.dumps(results))
+        text = self.run_script("--times", "t", str(self.dir / "r"))
+        self.assertIn("| ch6_dependency.yaml | 1 | 700 s | 10 s | 250 s | 1000 s | flow_cap 600 s, track 50 s |", text)
+
     def test_runs_of_two_chapters_in_one_table_are_an_error(self):
         write_run(self.dir / "a", CH4, 100.0, graph="graphs/ch4_push.yaml")
         write_run(self.dir / "b", CH6, 100.0, graph="graphs/ch6_dependency.yaml")
