@@ -100,7 +100,7 @@ class ReproducingTables(unittest.TestCase):
         self.assertIn("| – | 1 | `flow=dis` | 300 s | 2 | 0 | 0.90 | – |", rows[1])  # no dependency_edges.csv
 
     def test_blocks_tables_sum_the_runs_per_block_and_class(self):
-        self.doc.write_text("<!-- b:begin -->\n<!-- b:end -->\n")
+        self.doc.write_text("- a list item:\n\n  <!-- b:begin -->\n  <!-- b:end -->\n")
         for name in ("s0", "s1"):
             write_run(self.dir / name, CH6, 700.0, graph="graphs/ch6_dependency.yaml")
             self.write_ch6_tables(self.dir / name, {"pot/0": 20, "pot/1": 19, "pot/flipped/0": 25})
@@ -108,7 +108,8 @@ class ReproducingTables(unittest.TestCase):
                 "item,class\npot/0/trial,block_inside\npot/1/trial,block_outside\npot/flipped/0/trial,block_outside\n")
         text = self.run_script("--blocks", "b", str(self.dir / "s0"), str(self.dir / "s1"))
         # write_ch6_tables gives every trial the block "cube": 2 runs x (2 container trials, 1 flipped).
-        self.assertIn("| cube | 2 of 4 | 2 of 4 | 2 of 2 |", text)
+        self.assertIn("\n  | cube | 2 of 4 | 2 of 4 | 2 of 2 |\n", text)  # indented as its markers are
+        self.assertTrue(text.endswith("\n  <!-- b:end -->\n"))
 
     def test_times_tables_name_the_busiest_nodes_but_not_the_session(self):
         self.doc.write_text("<!-- t:begin -->\n<!-- t:end -->\n")
