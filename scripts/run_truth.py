@@ -21,20 +21,22 @@ def read_csv(path):
     return rows[0], rows[1:]
 
 
+def session_nodes(results):
+    """The run's hal.Session nodes as its graph text has them, in file order."""
+    graph = yaml.safe_load(results.get("provenance", {}).get("graph_text", "") or "{}") or {}
+    return [node for node in graph.get("nodes", []) or []
+            if isinstance(node, dict) and node.get("type") == "hal.Session"]
+
+
 def session_params(results):
     """The params of the run's first hal.Session node (the training objects' session)."""
-    graph = yaml.safe_load(results.get("provenance", {}).get("graph_text", "") or "{}") or {}
-    for node in graph.get("nodes", []) or []:
-        if isinstance(node, dict) and node.get("type") == "hal.Session":
-            return node.get("params", {}) or {}
-    return {}
+    sessions = session_nodes(results)
+    return (sessions[0].get("params", {}) or {}) if sessions else {}
 
 
 def session_node_ids(results):
     """The ids of the run's hal.Session nodes (their node time is mostly waiting for trials)."""
-    graph = yaml.safe_load(results.get("provenance", {}).get("graph_text", "") or "{}") or {}
-    return {node.get("id") for node in graph.get("nodes", []) or []
-            if isinstance(node, dict) and node.get("type") == "hal.Session"}
+    return {node.get("id") for node in session_nodes(results)}
 
 
 def names_a_file(ref):

@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <functional>
 #include <stdexcept>
-#include <string_view>
 
 namespace grounded::hal {
 namespace {
@@ -63,18 +62,19 @@ const std::vector<Field>& fields() {
 // enough to read, where all ~50 fields were not.
 std::string fields_near(const std::string& name) {
   const std::string behaviour = name.substr(0, name.find('.'));
-  auto behaviour_of = [](const Field& f) { return std::string_view(f.name).substr(0, std::string_view(f.name).find('.')); };
-  std::string mine;
-  std::vector<std::string_view> behaviours;
+  std::vector<std::string> mine, behaviours;
   for (const Field& f : fields()) {
-    const std::string_view b = behaviour_of(f);
-    if (b == behaviour) mine += (mine.empty() ? "" : ", ") + std::string(std::string_view(f.name).substr(b.size() + 1));
+    const std::string full = f.name, b = full.substr(0, full.find('.'));
+    if (b == behaviour) mine.push_back(full.substr(b.size() + 1));
     if (std::find(behaviours.begin(), behaviours.end(), b) == behaviours.end()) behaviours.push_back(b);
   }
-  if (!mine.empty()) return behaviour + "'s fields: " + mine;
-  std::string those;
-  for (const std::string_view b : behaviours) those += (those.empty() ? "" : ", ") + std::string(b);
-  return "no behaviour '" + behaviour + "' has fields; those that do: " + those;
+  auto joined = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  };
+  if (!mine.empty()) return behaviour + "'s fields: " + joined(mine);
+  return "no behaviour '" + behaviour + "' has fields; those that do: " + joined(behaviours);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "hal/session/behaviour_params.h"
 #include "sim/world/materials.h"
+#include "sim/world/yaml_fields.h"
 
 namespace grounded::hal {
 namespace {
@@ -22,6 +23,13 @@ const std::set<std::string> kTopKeys = {"protocol", "description", "objects", "s
                                         "drop_points", "grasp_assist", "grasp_retries", "replace_block",
                                         "look_first", "sequence", "record_trial", "colours", "zcam",
                                         "behaviour_params"};
+
+// "a, b, c": the valid names, for a message about one that is not.
+std::string listed(const std::set<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
 
 // "FILE:LINE: field: reason" for a node of the file.
 [[noreturn]] void fail(const std::string& file, const YAML::Node& at, const std::string& field,
@@ -96,11 +104,8 @@ ProtocolStep step(const std::string& file, const YAML::Node& n, const std::strin
     }
   }
   st.behaviour = scalar<std::string>(file, name, field, "a behaviour name");
-  if (!kBehaviours.count(st.behaviour)) {
-    std::string all;
-    for (const auto& b : kBehaviours) all += (all.empty() ? "" : ", ") + b;
-    fail(file, name, field, "unknown behaviour '" + st.behaviour + "' (" + all + ")");
-  }
+  if (!kBehaviours.count(st.behaviour))
+    fail(file, name, field, "unknown behaviour '" + st.behaviour + "' (" + listed(kBehaviours) + ")");
   return st;
 }
 
@@ -170,21 +175,11 @@ bool protocol_records(const Protocol& p, SensorKind kind) {
 }
 
 Protocol load_protocol(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(path + ": cannot read the protocol file");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = sim::yaml_load_file(path, "protocol");
   if (!root.IsMap()) fail(path, root, "protocol", "expected a mapping");
-  for (const auto& kv : root) {
-    if (kTopKeys.count(kv.first.Scalar())) continue;
-    std::string keys;
-    for (const auto& k : kTopKeys) keys += (keys.empty() ? "" : ", ") + k;
-    fail(path, kv.first, kv.first.Scalar(), "unknown key (the keys: " + keys + ")");
-  }
+  for (const auto& kv : root)
+    if (!kTopKeys.count(kv.first.Scalar()))
+      fail(path, kv.first, kv.first.Scalar(), "unknown key (the keys: " + listed(kTopKeys) + ")");
   Protocol p;
   p.file = path;
   if (!root["protocol"]) fail(path, root, "protocol", "missing (the protocol's name)");

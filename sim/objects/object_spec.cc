@@ -12,15 +12,8 @@ namespace grounded::sim {
 namespace {
 
 YAML::Node load_yaml(const std::string& path, const char* kind) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(path + ": cannot read the " + kind + " file");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (!root.IsMap()) throw std::invalid_argument(path + ": expected a mapping (the " + kind + " file's keys)");
+  const YAML::Node root = yaml_load_file(path, kind);
+  if (!root.IsMap()) throw std::invalid_argument(path + ": expected a mapping (the " + std::string(kind) + " file's keys)");
   return root;
 }
 
@@ -86,6 +79,42 @@ std::vector<LabelledObject> load_object_set(const std::string& path) {
     throw std::invalid_argument(path + ": missing map 'labels' (pose -> label)");
   const std::string labels_at = yaml_where(path, root["labels"], "labels");
 
+  // Each object is read (and checked) once, then listed in every pose.
+  std::vector<ObjectSpec> specs;
+  int row = 0;
+  for (const YAML::Node& n : root["objects"]) {
+    const std::string where = yaml_where(path, n, "object " + std::to_string(row++));
+    if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping of the object's fields");
+    ObjectSpec s;
+    s.base_name = yaml_text(n, where, "name");
+    const std::string what = "object '" + s.base_name + "'";
+    const std::string w = yaml_where(path, n, what);
+    yaml_known_keys(n, path, what,
+                    {"name", "shape", "top", "bottom", "height", "wall", "base", "mass", "material", "colour",
+                     "open_top", "wall_segments"});
+    s.set = set;
+    const std::string shape = yaml_text(n, w, "shape");
+    if (shape == "round") s.profile = Profile::Round;
+    else if (shape == "rectangular") s.profile = Profile::Rectangular;
+    else throw std::invalid_argument(w + ": field 'shape' must be 'round' or 'rectangular', got '" + shape + "'");
+    const int dims = s.profile == Profile::Round ? 1 : 2;
+    s.top = sizes(n, w, "top", dims).head<2>();
+    s.bottom = sizes(n, w, "bottom", dims).head<2>();
+    s.height = yaml_positive(n, w, "height");
+    s.wall = yaml_positive(n, w, "wall");
+    s.base = yaml_positive(n, w, "base");
+    s.mass = yaml_positive(n, w, "mass");
+    s.material = yaml_text(n, w, "material");
+    s.rgb = colour(n, w);
+    if (n["open_top"]) s.open_top = yaml_as<bool>(n, w, "open_top", "true or false");
+    if (n["wall_segments"]) s.wall_segments = yaml_as<int>(n, w, "wall_segments", "a whole number");
+    if (s.wall_segments < 6) throw std::invalid_argument(w + ": field 'wall_segments' must be >= 6");
+    const double min_side = std::min(s.top.minCoeff(), s.bottom.minCoeff());
+    if (2 * s.wall >= min_side) throw std::invalid_argument(w + ": field 'wall' leaves no inside");
+    if (s.base >= s.height) throw std::invalid_argument(w + ": field 'base' must be less than 'height'");
+    specs.push_back(s);
+  }
+
   std::vector<LabelledObject> out;
   for (const std::string& pose : poses) {
     if (pose != "upright" && pose != "flipped")
@@ -93,39 +122,9 @@ std::vector<LabelledObject> load_object_set(const std::string& path) {
                                   pose + "'");
     if (!root["labels"][pose]) throw std::invalid_argument(labels_at + ": no label for pose '" + pose + "'");
     const Label label = parse_label(yaml_text(root["labels"], labels_at, pose.c_str()), labels_at);
-    int row = 0;
-    for (const YAML::Node& n : root["objects"]) {
-      const std::string where = yaml_where(path, n, "object " + std::to_string(row++));
-      if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping of the object's fields");
-      ObjectSpec s;
-      s.base_name = yaml_text(n, where, "name");
-      const std::string what = "object '" + s.base_name + "'";
-      const std::string w = yaml_where(path, n, what);
-      yaml_known_keys(n, path, what,
-                      {"name", "shape", "top", "bottom", "height", "wall", "base", "mass", "material", "colour",
-                       "open_top", "wall_segments"});
+    for (ObjectSpec s : specs) {
       s.name = pose == "upright" ? s.base_name : s.base_name + "/" + pose;
-      s.set = set;
       s.pose = pose == "upright" ? Pose::Upright : Pose::Flipped;
-      const std::string shape = yaml_text(n, w, "shape");
-      if (shape == "round") s.profile = Profile::Round;
-      else if (shape == "rectangular") s.profile = Profile::Rectangular;
-      else throw std::invalid_argument(w + ": field 'shape' must be 'round' or 'rectangular', got '" + shape + "'");
-      const int dims = s.profile == Profile::Round ? 1 : 2;
-      s.top = sizes(n, w, "top", dims).head<2>();
-      s.bottom = sizes(n, w, "bottom", dims).head<2>();
-      s.height = yaml_positive(n, w, "height");
-      s.wall = yaml_positive(n, w, "wall");
-      s.base = yaml_positive(n, w, "base");
-      s.mass = yaml_positive(n, w, "mass");
-      s.material = yaml_text(n, w, "material");
-      s.rgb = colour(n, w);
-      if (n["open_top"]) s.open_top = yaml_as<bool>(n, w, "open_top", "true or false");
-      if (n["wall_segments"]) s.wall_segments = yaml_as<int>(n, w, "wall_segments", "a whole number");
-      if (s.wall_segments < 6) throw std::invalid_argument(w + ": field 'wall_segments' must be >= 6");
-      const double min_side = std::min(s.top.minCoeff(), s.bottom.minCoeff());
-      if (2 * s.wall >= min_side) throw std::invalid_argument(w + ": field 'wall' leaves no inside");
-      if (s.base >= s.height) throw std::invalid_argument(w + ": field 'base' must be less than 'height'");
       out.push_back({s, label});
     }
   }

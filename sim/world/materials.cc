@@ -19,14 +19,7 @@ ContactSurface combine(const Material& a, const Material& b) {
 }
 
 MaterialTable MaterialTable::load(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(path + ": cannot read the materials file");
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = yaml_load_file(path, "materials");
   if (!root.IsMap() || !root["materials"] || !root["materials"].IsMap())
     throw std::invalid_argument(path + ": missing map 'materials'");
   yaml_known_keys(root, path, "materials file", {"description", "materials"});

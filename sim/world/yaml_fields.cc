@@ -6,6 +6,17 @@
 
 namespace grounded::sim {
 
+YAML::Node yaml_load_file(const std::string& path, const std::string& kind) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(path + ": cannot read the " + kind + " file");
+  } catch (const YAML::Exception& e) {
+    const std::string line = e.mark.line >= 0 ? ":" + std::to_string(e.mark.line + 1) : "";
+    throw std::invalid_argument(path + line + ": " + e.msg);
+  }
+}
+
 std::string yaml_where(const std::string& file, const YAML::Node& at, const std::string& what) {
   const int line = at.IsDefined() ? at.Mark().line : -1;
   return file + (line >= 0 ? ":" + std::to_string(line + 1) : "") + ": " + what;

@@ -10,6 +10,10 @@
 
 namespace grounded::sim {
 
+// The file's YAML, or std::invalid_argument "FILE: cannot read the KIND file" / "FILE:LINE: what
+// the parser says" (the data files, materials and protocols all load through here).
+YAML::Node yaml_load_file(const std::string& path, const std::string& kind);
+
 // "FILE:LINE: what" for an entry of a data file (LINE 1-based; "FILE: what" where yaml-cpp knows
 // no line), the prefix of every message about that entry.
 std::string yaml_where(const std::string& file, const YAML::Node& at, const std::string& what);

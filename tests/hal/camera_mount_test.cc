@@ -100,11 +100,12 @@ TEST(HeadCamera, ChapterSixWavesTheContainersWhereTheHeadSeesMoreOfTheirBottoms)
   head.world_from_camera = sim::Robot::head_camera_pose(0);
   sim::World world(sim::WorldConfig{});
   sim::Experimenter e(world);
+  const std::vector<sim::BlockSpec> blocks = sim::load_shipped_blocks();
   for (const auto& o : sim::load_shipped_object_set("ch6")) {
     if (o.spec.pose != sim::Pose::Upright) continue;
     double sum_wave = 0, sum_ch5 = 0;
     for (const std::string& name : ch6.blocks) {
-      const sim::BlockSpec block = sim::find_block(sim::load_shipped_blocks(), name);
+      const sim::BlockSpec& block = sim::find_block(blocks, name);
       e.reset(o.spec, block, 1);
       const double at_wave = share_of_bottom_seen(world, e, o.spec, block, head, wave_lift);
       const double at_ch5 = share_of_bottom_seen(world, e, o.spec, block, head, ch5_lift);
