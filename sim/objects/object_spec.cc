@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
 
 #include "sim/world/materials.h"
@@ -57,6 +58,19 @@ Eigen::Vector3f colour(const YAML::Node& n, const std::string& where) {
   return c;
 }
 
+// An entry of the file's list of `kind`s (row 0, 1, ...): checks that it is a mapping of known
+// fields with a name, sets `name`, and returns the prefix of every later message about it,
+// "FILE:LINE: kind 'name'".
+std::string entry(const YAML::Node& n, const std::string& path, const std::string& kind, int row,
+                  std::initializer_list<const char*> fields, std::string& name) {
+  const std::string where = yaml_where(path, n, kind + " " + std::to_string(row));
+  if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping of the " + kind + "'s fields");
+  name = yaml_text(n, where, "name");
+  const std::string what = kind + " '" + name + "'";
+  yaml_known_keys(n, path, what, fields);
+  return yaml_where(path, n, what);
+}
+
 Label parse_label(const std::string& s, const std::string& where) {
   if (s == "container") return Label::Container;
   if (s == "non-container") return Label::NonContainer;
@@ -83,15 +97,11 @@ std::vector<LabelledObject> load_object_set(const std::string& path) {
   std::vector<ObjectSpec> specs;
   int row = 0;
   for (const YAML::Node& n : root["objects"]) {
-    const std::string where = yaml_where(path, n, "object " + std::to_string(row++));
-    if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping of the object's fields");
     ObjectSpec s;
-    s.base_name = yaml_text(n, where, "name");
-    const std::string what = "object '" + s.base_name + "'";
-    const std::string w = yaml_where(path, n, what);
-    yaml_known_keys(n, path, what,
-                    {"name", "shape", "top", "bottom", "height", "wall", "base", "mass", "material", "colour",
-                     "open_top", "wall_segments"});
+    const std::string w = entry(n, path, "object", row++,
+                                {"name", "shape", "top", "bottom", "height", "wall", "base", "mass", "material",
+                                 "colour", "open_top", "wall_segments"},
+                                s.base_name);
     s.set = set;
     const std::string shape = yaml_text(n, w, "shape");
     if (shape == "round") s.profile = Profile::Round;
@@ -143,13 +153,8 @@ std::vector<BlockSpec> load_blocks(const std::string& path) {
   std::vector<BlockSpec> out;
   int row = 0;
   for (const YAML::Node& n : root["blocks"]) {
-    const std::string where = yaml_where(path, n, "block " + std::to_string(row++));
-    if (!n.IsMap()) throw std::invalid_argument(where + ": expected a mapping of the block's fields");
     BlockSpec b;
-    b.name = yaml_text(n, where, "name");
-    const std::string what = "block '" + b.name + "'";
-    const std::string w = yaml_where(path, n, what);
-    yaml_known_keys(n, path, what, {"name", "shape", "size", "mass", "material", "colour"});
+    const std::string w = entry(n, path, "block", row++, {"name", "shape", "size", "mass", "material", "colour"}, b.name);
     const std::string shape = yaml_text(n, w, "shape");
     if (shape == "box") {
       b.shape = BlockShape::Box;
