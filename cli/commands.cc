@@ -1,7 +1,5 @@
 #include "cli/commands.h"
 
-#include <unistd.h>
-
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -13,6 +11,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "engine/graph_runner.h"
+#include "engine/progress_display.h"
 #include "engine/record_log_scan.h"
 #include "engine/registry.h"
 #include "engine/run_profile.h"
@@ -170,7 +169,11 @@ void Commands::run(bool replay) {
   if (replay) req.replay_path = log;
   else if (!hal.empty()) req.load.hal_binding = hal;  // the session nodes read it (Context::hal)
   req.allow_divergence = allow_divergence;
-  req.progress = !quiet && isatty(STDERR_FILENO) && !std::getenv("CI");
+  // A terminal gets a status line; a log file (or CI) the notes and a status line a minute.
+  ProgressDisplay::Options display_options;
+  display_options.mode = ProgressDisplay::mode_for_stderr(quiet);
+  ProgressDisplay display(std::move(display_options));
+  req.progress = &display;
   req.command_line = command_line;
   req.node_cpu = profile;
   req.interrupt = &g_interrupt;
@@ -192,6 +195,7 @@ void Commands::run(bool replay) {
   sigaction(SIGINT, &action, nullptr);
   const RunOutcome outcome = run_graph_file(req);
   signal(SIGINT, SIG_DFL);
+  display.finish();  // before anything else is printed: the status line goes
   if (!outcome.diagnostics.ok()) {
     print(outcome.diagnostics);
     exit_code = 2;

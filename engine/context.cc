@@ -1,7 +1,6 @@
 // Context: a node's view of the run (engine/node.h documents the contract).
 #include <algorithm>
 #include <cstdio>
-#include <iostream>
 #include <thread>
 
 #include "engine/cpu_time.h"
@@ -161,8 +160,14 @@ void Context::add_simulated_seconds(double seconds) {
 }
 
 void Context::note(const std::string& text) const {
-  if (rt_->shared->progress) std::cerr << "[" << rt_->inst->spec.id << "] " << text << "\n";
+  if (rt_->shared->progress) rt_->shared->progress->note(rt_->inst->spec.id, text);
 }
+
+void Context::status(const std::string& text) const {
+  if (rt_->shared->progress) rt_->shared->progress->status(rt_->inst->spec.id, text);
+}
+
+ProgressDisplay* Context::progress_display() const { return rt_->shared->progress; }
 
 Status node_error(const Context& ctx, const std::string& message) {
   // While it opens (or closes having seen nothing) a node has no time to name; a source, which

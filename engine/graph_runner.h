@@ -38,7 +38,7 @@ struct RunRequest {
   // or nothing to compare, fails the run before it starts; true makes that a warning (the
   // replay then runs on the recorded streams). Either way provenance.replay_commands says.
   bool allow_divergence = false;
-  bool progress = false;
+  ProgressDisplay* progress = nullptr;  // RunOptions::progress
   bool node_cpu = false;  // RunOptions::node_cpu (grounded run --profile)
   std::vector<std::string> command_line;  // for provenance
   const std::atomic<bool>* interrupt = nullptr;  // RunOptions::interrupt

@@ -44,6 +44,8 @@
 
 namespace grounded {
 
+class ProgressDisplay;  // engine/progress_display.h
+
 namespace detail {
 struct NodeRuntime;
 }
@@ -131,8 +133,16 @@ class Context {
   // Simulated seconds this node advanced a simulation by (a sim-bound source):
   // summed over nodes into results.json provenance `sim_s`, beside `wall_s`.
   void add_simulated_seconds(double seconds);
-  // A note for the user on stderr (progress-style, not for results).
+  // For the person running the graph, on stderr (engine/progress_display.h; never results):
+  // a note is printed once as a line (something worth knowing: a feature never seen, trials
+  // skipped); a status is the node's latest state ("trial 18/40, 34 s left"), shown on the
+  // terminal's status line, or in a log as a line at most once a minute. An empty status
+  // removes the node's. Both print nothing with --quiet, or where the run has no display.
   void note(const std::string& text) const;
+  void status(const std::string& text) const;
+  // The run's display, for a node that must ask the person at the terminal something
+  // (ProgressDisplay::begin_question); null where the run has none.
+  ProgressDisplay* progress_display() const;
 
  private:
   friend Status node_error(const Context& ctx, const std::string& message);  // reads the call's phase

@@ -9,6 +9,7 @@
 
 #include "engine/graph_validate.h"
 #include "engine/node.h"
+#include "engine/progress_display.h"
 #include "engine/thread_pool.h"
 
 namespace grounded::detail {
@@ -18,7 +19,7 @@ struct RunShared {
   ThreadPool* pool = nullptr;
   std::filesystem::path output_dir;
   std::filesystem::path graph_dir;
-  bool progress = false;
+  ProgressDisplay* progress = nullptr;  // RunOptions::progress
   bool node_cpu = false;  // RunOptions::node_cpu
 };
 

@@ -73,6 +73,7 @@ class Run {
   }
 
   Status execute() {
+    if (options_.progress) show_progress(false);  // at once: the line shows the run has begun
     for (auto& rt : nodes_) {
       Task t(rt.index, TaskKind::Source);
       rt.phase = NodeRuntime::Phase::Open;
@@ -96,21 +97,30 @@ class Run {
     return {};
   }
 
-  // A status line on stderr (terminals only; wall time here is display, not
-  // data): rounds, packets, nodes done, elapsed.
+  // The scheduler's own status (wall time here is display, not data): nodes done, packets,
+  // rounds, elapsed; at the end, a note. Paced here too, so that a round of microseconds does
+  // not count packets for nothing.
   void show_progress(bool final) {
     const auto now = std::chrono::steady_clock::now();
-    if (!final && now - last_progress_ < std::chrono::milliseconds(500)) return;
+    if (!final && now - last_progress_ < std::chrono::milliseconds(500) && report_.rounds > 0) return;
     last_progress_ = now;
     uint64_t packets = 0;
     for (auto n : report_.packets_per_stream) packets += n;
     size_t closed = 0;
     for (const auto& rt : nodes_) closed += rt.closed ? 1 : 0;
-    std::fprintf(stderr, "\r[grounded] %zu/%zu nodes done, %llu packets, %llu rounds, %.1f s%s", closed, nodes_.size(),
-                 (unsigned long long)packets, (unsigned long long)report_.rounds,
-                 std::chrono::duration<double>(now - started_).count(), final ? "\n" : "");
-    std::fflush(stderr);
+    const double elapsed = std::chrono::duration<double>(now - started_).count();
+    char line[160];
+    if (final) {
+      std::snprintf(line, sizeof line, "%zu/%zu nodes done, %llu packets, %llu rounds, %.1f s", closed, nodes_.size(),
+                    (unsigned long long)packets, (unsigned long long)report_.rounds, elapsed);
+      options_.progress->status(kSource, "");
+      options_.progress->note(kSource, line);
+    } else {
+      std::snprintf(line, sizeof line, "%zu/%zu nodes done, %.1f s", closed, nodes_.size(), elapsed);
+      options_.progress->status(kSource, line);
+    }
   }
+  static constexpr std::string_view kSource = "grounded";
 
   void collect_results() {
     report_.simulated_s = 0;

@@ -28,6 +28,7 @@
 
 #include "engine/graph_validate.h"
 #include "engine/node.h"
+#include "engine/progress_display.h"
 #include "engine/status.h"
 
 namespace grounded {
@@ -36,7 +37,7 @@ struct RunOptions {
   int threads = 1;
   size_t queue_capacity = 16;
   std::filesystem::path output_dir = ".";  // exists; nodes write files under it
-  bool progress = false;                   // notes on stderr
+  ProgressDisplay* progress = nullptr;     // notes and statuses for the user (null: none)
   // Measure each node call's CPU time (NodeStats::cpu_seconds). Off by default: a thread's CPU
   // clock is a system call (about 1.9 us a read on the development VM, against ~130 ns for a
   // whole packet hop through the graph), two per call.

@@ -70,7 +70,7 @@ class ExperienceNode : public study::StudyNode {
     nlohmann::json curves;
     for (size_t k = 0; k < per_object.size(); ++k) {
       const int nk = per_object[k];
-      ctx.note("N = " + std::to_string(nk) + ": " + std::to_string(repeats) + " runs");
+      ctx.status("N = " + std::to_string(nk) + ": " + std::to_string(repeats) + " runs");
       const auto runs = st.runs(cluster::experience_runs(in.data, nk, repeats, st.seeds.first_draws));
       const Scores s = score_runs(runs, full, in);
       curve.rows.push_back(std::to_string(nk));
@@ -97,7 +97,7 @@ class ExperienceNode : public study::StudyNode {
     const int orders = ctx.param<int>("order_repeats");
     result["order_repeats"] = orders;
     if (orders > 0) {
-      ctx.note("order dependence: " + std::to_string(orders) + " shuffled orders");
+      ctx.status("order dependence: " + std::to_string(orders) + " shuffled orders");
       const auto runs = st.runs(cluster::order_runs(in.data, orders, st.seeds.second_draws));
       const Scores s = score_runs(runs, full, in);
       data::Table order;
@@ -124,6 +124,7 @@ class ExperienceNode : public study::StudyNode {
       ctx.emit("order", std::move(order));
     }
     ctx.emit("curve", std::move(curve));
+    ctx.status("");
     ctx.result() = std::move(result);
     return {};
   }

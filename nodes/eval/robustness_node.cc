@@ -73,7 +73,7 @@ class RobustnessNode : public study::StudyNode {
       return node_error(ctx, "check b removes one object of each class from every combination, and the data has " +
                                  std::to_string(n) + " objects in as many classes: none would be left (data of more "
                                  "objects)");
-    ctx.note("check a: " + std::to_string(repeats) + " skewed object sets");
+    ctx.status("check a: " + std::to_string(repeats) + " skewed object sets");
     const auto kept = cluster::draw_kept_objects(in.truth, skewed, keep, repeats, st.seeds.first_draws);
     nlohmann::json a = check_json(st.runs(cluster::kept_object_runs(in.data, kept)), st, table, rows, "skewed");
     for (size_t r = 0; r < kept.size(); ++r) {
@@ -88,7 +88,7 @@ class RobustnessNode : public study::StudyNode {
     result["skewed"] = std::move(a);
 
     // (b) the data of one object of each class removed per combination.
-    ctx.note("check b: " + std::to_string(repeats) + " runs with missing data");
+    ctx.status("check b: " + std::to_string(repeats) + " runs with missing data");
     const auto removed = cluster::draw_removed_objects(in.truth, int(in.data.size()), repeats, st.seeds.second_draws);
     nlohmann::json b = check_json(st.runs(cluster::removed_object_runs(in.data, removed)), st, table, rows, "removed");
     for (size_t r = 0; r < removed.size(); ++r)
@@ -108,6 +108,7 @@ class RobustnessNode : public study::StudyNode {
     for (size_t r = 0; r < rows.size(); ++r)
       for (int c = 0; c < 4; ++c) table.values(Eigen::Index(r), c) = rows[r][size_t(c)];
     ctx.emit("runs", std::move(table));
+    ctx.status("");
     ctx.result() = std::move(result);
     return {};
   }

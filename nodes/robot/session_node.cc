@@ -15,6 +15,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "engine/progress_display.h"
 #include "engine/registry.h"
 #include "hal/session/session.h"
 #include "nodes/data/image.h"
@@ -63,12 +64,17 @@ std::string binding_of(const Context& ctx) {
 
 // A real robot's trials are set up by its operator, asked on the terminal (nothing when stdin is
 // not one: the binding then refuses to set a trial up, saying so).
-hal::OperatorPrompt terminal_prompt() {
+// The run's status line steps aside while the question waits for its answer.
+hal::OperatorPrompt terminal_prompt(ProgressDisplay* display) {
   if (!isatty(STDIN_FILENO)) return {};
-  return [](const std::string& instruction) {
-    std::fprintf(stderr, "[operator] %s (Enter: done, q: stop the session) ", instruction.c_str());
+  return [display](const std::string& instruction) {
+    const std::string question = "[operator] " + instruction + " (Enter: done, q: stop the session) ";
+    if (display) display->begin_question(question);
+    else std::fputs(question.c_str(), stderr);
     std::string answer;
-    if (!std::getline(std::cin, answer) || answer == "q") throw std::runtime_error("the operator stopped the session");
+    const bool answered = static_cast<bool>(std::getline(std::cin, answer));
+    if (display) display->end_question();
+    if (!answered || answer == "q") throw std::runtime_error("the operator stopped the session");
   };
 }
 
@@ -130,7 +136,7 @@ class SessionNode : public Node {
       hal::Protocol& p = setup.protocol;
       hal::SessionOptions& o = setup.options;
       o.binding = binding_of(ctx);
-      if (o.binding.rfind("wam:", 0) == 0 && o.binding != "wam:emulated") o.operator_prompt = terminal_prompt();
+      if (o.binding.rfind("wam:", 0) == 0 && o.binding != "wam:emulated") o.operator_prompt = terminal_prompt(ctx.progress_display());
       if (ctx.output_wired("commands")) o.transcript = &transcript_;
       const auto workers = ctx.param_json("workers").get<std::int64_t>();
       o.workers = workers < 0 ? ctx.threads() : int(workers);
@@ -260,10 +266,18 @@ class SessionNode : public Node {
     const double rate = wall > 0 ? double(p.trials_done) / wall : 0.0;
     const double left = rate > 0 ? double(p.trials_total - p.trials_done) / rate : 0.0;
     char line[200];
+    const std::string repeated =
+        p.failed_attempts ? ", " + std::to_string(p.failed_attempts) + " failed grasps repeated" : "";
+    if (final) {  // stays on screen (and in a log) as a line of its own
+      std::snprintf(line, sizeof line, "%lld trials in %.0f s (%.2f trials/s), %.0f s simulated%s",
+                    (long long)p.trials_done, wall, rate, p.sim_seconds, repeated.c_str());
+      ctx.status("");
+      ctx.note(line);
+      return;
+    }
     std::snprintf(line, sizeof line, "trial %lld/%lld, %.2f trials/s, %.0f s left, %.0f s simulated%s",
-                  (long long)p.trials_done, (long long)p.trials_total, rate, left, p.sim_seconds,
-                  p.failed_attempts ? (", " + std::to_string(p.failed_attempts) + " failed grasps repeated").c_str() : "");
-    ctx.note(line);
+                  (long long)p.trials_done, (long long)p.trials_total, rate, left, p.sim_seconds, repeated.c_str());
+    ctx.status(line);
   }
 
   hal::RobotTranscript transcript_;  // declared before session_, which records into it

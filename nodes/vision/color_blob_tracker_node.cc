@@ -2,6 +2,9 @@
 // features (nodes/vision/color_blob_tracker.h), gathered into one Track per
 // interaction.
 #include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "engine/registry.h"
 #include "nodes/data/image.h"
@@ -116,6 +119,7 @@ class ColorBlobTrackerNode : public Node {
 
   Status close(Context& ctx) override {
     if (split_.frames() > 0) flush(ctx);
+    note_never_seen(ctx);
     return {};
   }
 
@@ -170,9 +174,7 @@ class ColorBlobTrackerNode : public Node {
       track.positions.push_back(tracks[f].positions);
       conf.columns.push_back(tracks[f].name);
       conf.values.col(Eigen::Index(f)) = tracks[f].confidence;
-      if (!tracks[f].seen)
-        ctx.note("feature '" + tracks[f].name + "' never seen in " + data::item_name(*split_.meta(), count_) +
-                 " (its track is all zeros)");
+      if (!tracks[f].seen) never_seen_[f].push_back(data::item_name(*split_.meta(), count_));
     }
     ctx.emit("track", std::move(track), split_.meta());
     if (ctx.output_wired("confidence")) ctx.emit("confidence", std::move(conf), split_.meta());
@@ -180,9 +182,24 @@ class ColorBlobTrackerNode : public Node {
     ++count_;
   }
 
+  // One note a feature for the whole run (a block hidden in a tall container is never seen in
+  // hundreds of a chapter's interactions), naming the first few.
+  void note_never_seen(Context& ctx) const {
+    constexpr size_t kNamed = 3;
+    const auto& features = tracker_->options().features;
+    for (const auto& [f, items] : never_seen_) {
+      std::string named;
+      for (size_t i = 0; i < std::min(items.size(), kNamed); ++i) named += (i ? ", " : "") + items[i];
+      if (items.size() > kNamed) named += " and " + std::to_string(items.size() - kNamed) + " more";
+      ctx.note("feature '" + features[f].name + "' never seen in " + std::to_string(items.size()) + " of " +
+               std::to_string(count_) + " interactions (their tracks of it are all zeros): " + named);
+    }
+  }
+
   std::unique_ptr<ColorBlobTracker> tracker_;
   InteractionSplitter split_;
   size_t count_ = 0;
+  std::map<size_t, std::vector<std::string>> never_seen_;  // feature index -> interactions
 };
 GROUNDED_REGISTER_NODE(ColorBlobTrackerNode);
 

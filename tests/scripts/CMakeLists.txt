@@ -14,3 +14,8 @@ add_test(NAME Figures.DrawsEveryChaptersFigures
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.py $<TARGET_FILE:grounded>
                  ${PROJECT_SOURCE_DIR}/scripts ${PROJECT_SOURCE_DIR}/graphs ${PROJECT_BINARY_DIR}/test-tmp/figures)
 set_tests_properties(Figures.DrawsEveryChaptersFigures PROPERTIES LABELS graph)
+# What `grounded run` prints on stderr into a log file, and with --quiet.
+add_test(NAME GroundedRun.PrintsPlainLinesIntoALog
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_run_output_test.sh $<TARGET_FILE:grounded>
+                 ${PROJECT_SOURCE_DIR}/graphs/examples/occurrence_csv.yaml ${PROJECT_BINARY_DIR}/test-tmp/grounded-run-output)
+set_tests_properties(GroundedRun.PrintsPlainLinesIntoALog PROPERTIES LABELS unit)

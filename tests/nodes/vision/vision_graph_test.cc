@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "engine/graph_runner.h"
+#include "engine/progress_display.h"
 #include "engine/registry.h"
 #include "nodes/data/image.h"
 #include "tests/nodes/vision/synthetic.h"
@@ -72,7 +73,7 @@ class SceneSource : public Node {
 };
 GROUNDED_REGISTER_NODE(SceneSource);
 
-RunOutcome run(const std::string& name, const std::string& yaml) {
+RunOutcome run(const std::string& name, const std::string& yaml, ProgressDisplay* display = nullptr) {
   const auto dir = std::filesystem::path(GROUNDED_BINARY_DIR) / "test-tmp" / ("vision-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -80,6 +81,7 @@ RunOutcome run(const std::string& name, const std::string& yaml) {
   RunRequest req;
   req.graph_path = (dir / "graph.yaml").string();
   req.output_dir = dir / "out";
+  req.progress = display;
   return run_graph_file(req);
 }
 
@@ -127,6 +129,35 @@ nodes:
   EXPECT_EQ(mv["rows"], nlohmann::json::parse(R"(["block", "object"])"));
   EXPECT_EQ(mv["values"][0], nlohmann::json::parse("[0, 1, 1, 1, 1, 1]"));
   EXPECT_EQ(mv["values"][1], nlohmann::json::parse("[0, 0, 0, 0, 0, 0]"));
+}
+
+// A feature the camera never shows is one note for the run, not one per interaction: a block
+// hidden in a tall container is never seen in hundreds of a chapter's interactions.
+TEST(VisionGraph, TrackerSaysOnceWhichInteractionsNeverShowedAFeature) {
+  std::string printed;
+  ProgressDisplay::Options o;
+  o.mode = ProgressDisplay::Mode::Lines;
+  o.write = [&](std::string_view s) { printed += s; };
+  ProgressDisplay display(std::move(o));
+  const auto out = run("tracker-never-seen", R"(
+graph: tracker_never_seen
+nodes:
+  - {id: scene, type: vision_test.Scene, params: {interactions: 5}, outputs: {image: img}}
+  - id: tracker
+    type: vision.ColorBlobTracker
+    params: {features: [{name: block, h: [170, 10], s: [100, 255], v: [80, 255]},
+                        {name: ghost, h: [50, 70], s: [100, 255], v: [80, 255]}]}
+    inputs: {image: img}
+    outputs: {track: track}
+  - {id: tracks, type: io.WriteJson, params: {all: true}, inputs: {in: track}}
+)", &display);
+  ASSERT_TRUE(out.ok()) << error_text(out);
+  EXPECT_EQ(out.results_json["results"]["tracks"].size(), 5u);
+  EXPECT_NE(printed.find("[tracker] feature 'ghost' never seen in 5 of 5 interactions (their tracks of it are all "
+                         "zeros): cup/0, cup/1, cup/2 and 2 more\n"),
+            std::string::npos)
+      << printed;
+  EXPECT_EQ(printed.find("'block'"), std::string::npos) << printed;
 }
 
 // Either dense flow, chosen by the graph file (DIS around the blobs, as chapter 6 runs it).
