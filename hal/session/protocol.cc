@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "hal/session/behaviour_params.h"
+#include "sim/world/experimenter.h"
 #include "sim/world/materials.h"
 #include "sim/world/yaml_fields.h"
 
@@ -316,7 +317,7 @@ bool contains(const ColourRange& range, const CameraHsv& c) {
   return hue && c.s >= range.s_min && c.s <= range.s_max && c.v >= range.v_min && c.v <= range.v_max;
 }
 
-ColourRange colour_range_for(float r, float g, float b) {
+ColourRange colour_range_for(float r, float g, float b, double jitter) {
   const double R = to_srgb(r), G = to_srgb(g), B = to_srgb(b);
   const double mx = std::max({R, G, B}), mn = std::min({R, G, B});
   const double v = mx, s = mx > 0 ? (mx - mn) / mx : 0.0;
@@ -326,7 +327,13 @@ ColourRange colour_range_for(float r, float g, float b) {
     // A grey: hue is meaningless; keep a low saturation (rendered greys stay below 0.1 with the
     // camera's noise; the table, the wall and the robot's paint are above 0.4) and a band around
     // its brightness (Lambert shading darkens faces turned from the light, so it reaches well below).
-    c.s_max = byte(0.18);
+    // The saturation reaches the most tinted the object's colour gets between trials: the same
+    // +-jitter on each linear channel tints a dark grey far more than a light one, as sRGB lifts
+    // dark channels (the car trash can, (0.10, 0.10, 0.12), reaches 0.30; with the band at 0.18
+    // the tracker lost it in 2 of 10 trials, all five behaviours of each).
+    const double lo = std::min({r, g, b}) - jitter, hi = std::max({r, g, b}) + jitter;
+    const double tinted = hi > 0 ? 1.0 - to_srgb(static_cast<float>(lo)) / to_srgb(static_cast<float>(hi)) : 0.0;
+    c.s_max = byte(std::max(0.18, tinted + 0.05));
     c.v_min = byte(std::max(0.0, v * 0.45 - 0.02));
     c.v_max = byte(std::min(1.0, v * 1.25 + 0.05));
     return c;
@@ -341,6 +348,10 @@ ColourRange colour_range_for(float r, float g, float b) {
   c.s_min = byte(s * 0.55);
   c.v_min = byte(v * 0.30);
   return c;
+}
+
+ColourRange colour_range_for(float r, float g, float b) {
+  return colour_range_for(r, g, b, sim::DomainRandomisation{}.colour_jitter);
 }
 
 double grasp_width(const sim::ObjectSpec& object) {

@@ -108,7 +108,11 @@ Protocol load_shipped_protocol(const std::string& name);
 
 // A colour range around a surface's linear RGB albedo (0..1, as the object-set files give it),
 // judged as the camera shows it (sRGB): hue +-16 degrees for saturated colours, a band of low
-// saturation and the colour's brightness for greys, white and black.
+// saturation and the colour's brightness for greys, white and black. `jitter` is how far each
+// linear channel of the surface's colour may stray between trials (the experimenter's
+// domain randomisation), which a grey's band of saturation takes in; without it, the
+// simulation's default (sim::DomainRandomisation::colour_jitter).
+ColourRange colour_range_for(float r, float g, float b, double jitter);
 ColourRange colour_range_for(float r, float g, float b);
 
 // How the camera shows a surface of linear albedo (r, g, b) lit at `light` times full light: its

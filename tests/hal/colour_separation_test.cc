@@ -3,7 +3,8 @@
 // colour range that nothing else in its trials falls into: not the other features of the same
 // trial, not the robot's paint, the table or the lab behind it. Judged the way the camera shows
 // colours (sRGB, hal::camera_hsv) under the lighting the renderer produces (ambient only up to
-// both lights full on) and the experimenter's colour jitter (+-0.03 per channel, its corners).
+// both lights full on) and the experimenter's colour jitter (+-0.03 per channel, its corners),
+// and each feature's own colour must stay in its range on its lit faces at every jitter.
 // A pair that fails here is one the tracker would merge: e.g. a block the colour of the object it
 // is dropped into moves "with" the object whatever happens.
 #include <gtest/gtest.h>
@@ -29,6 +30,8 @@ struct Surface {
 // Light factors from faces lit by the ambient term alone to faces both lights hit (with the
 // experimenter's lighting jitter).
 constexpr float kLight[] = {0.3f, 0.45f, 0.6f, 0.8f, 1.0f, 1.15f, 1.3f};
+// The faces a light falls on: the ones the tracker must see.
+constexpr float kLitFaces[] = {0.8f, 1.0f, 1.15f};
 
 std::vector<Eigen::Vector3f> jitter_corners(const Surface& s) {
   if (!s.jittered) return {s.rgb};
@@ -107,11 +110,16 @@ TEST_P(ShippedProtocol, TracksEveryFeatureByAColourNothingElseInItsTrialsHas) {
       everything.push_back(block);
       everything.insert(everything.end(), hand.begin(), hand.end());
       for (const Feature& f : features) {
-        // Its own colour must be in its range when lit (else it would never be seen).
-        for (const Surface& own : f.own) {
-          const CameraHsv lit = camera_hsv(own.rgb[0], own.rgb[1], own.rgb[2], 1.0f);
-          EXPECT_TRUE(contains(f.range, lit)) << GetParam() << ": " << f.name << " is not in its own range";
-        }
+        // Its own colour must be in its range on its lit faces, at every jitter of its colour
+        // (else it is lost in the trials that draw it: the car trash can was, in 2 of 10).
+        for (const Surface& own : f.own)
+          for (const Eigen::Vector3f& c : jitter_corners(own))
+            for (float light : kLitFaces) {
+              const CameraHsv lit = camera_hsv(c[0], c[1], c[2], light);
+              EXPECT_TRUE(contains(f.range, lit))
+                  << GetParam() << ": " << f.name << " is not in its own range at colour " << c.transpose()
+                  << ", light " << light << " (HSV " << lit.h << "," << lit.s << "," << lit.v << ")";
+            }
         for (const Surface& s : everything) {
           bool own = false;
           for (const Surface& o : f.own) own = own || (o.name == s.name && o.rgb == s.rgb);
