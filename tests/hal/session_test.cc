@@ -164,6 +164,20 @@ TEST(Protocol, ColourRangesFromObjectColours) {
   EXPECT_GT(white.v_min, 80);
 }
 
+// The same jitter of each linear channel tints a dark grey far more than a light one as the
+// camera shows it (sRGB lifts dark channels), so a dark grey's band of saturation is wider; with
+// no jitter every grey keeps the narrow band.
+TEST(Protocol, AGreysSaturationBandTakesInItsColourJitter) {
+  const float d = 0.03f;
+  const ColourRange dark = colour_range_for(0.10f, 0.10f, 0.12f, d);  // the car trash can
+  const CameraHsv corner = camera_hsv(0.10f - d, 0.10f - d, 0.12f + d, 1.0f);
+  EXPECT_GT(corner.s, colour_range_for(0.10f, 0.10f, 0.12f, 0.0).s_max);  // lost with no margin for jitter
+  EXPECT_TRUE(contains(dark, corner));
+  EXPECT_EQ(colour_range_for(0.92f, 0.92f, 0.90f, d).s_max, colour_range_for(0.92f, 0.92f, 0.90f, 0.0).s_max);
+  EXPECT_EQ(colour_range_for(0.10f, 0.10f, 0.12f, 0.0).s_max, 46);  // 0.18
+  EXPECT_EQ(colour_range_for(0.10f, 0.10f, 0.12f).s_max, dark.s_max);  // the simulation's jitter is 0.03
+}
+
 // Two objects, one trial each, the drop and the grasp recorded: the interactions arrive in
 // protocol order with the sensors asked for, sized by the behaviours' durations.
 Protocol small_protocol() {
