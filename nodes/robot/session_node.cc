@@ -63,8 +63,8 @@ std::string binding_of(const Context& ctx) {
 }
 
 // A real robot's trials are set up by its operator, asked on the terminal (nothing when stdin is
-// not one: the binding then refuses to set a trial up, saying so).
-// The run's status line steps aside while the question waits for its answer.
+// not one: the binding then refuses to set a trial up, saying so). The run's status line steps
+// aside while the question waits for its answer.
 hal::OperatorPrompt terminal_prompt(ProgressDisplay* display) {
   if (!isatty(STDIN_FILENO)) return {};
   return [display](const std::string& instruction) {
@@ -136,7 +136,8 @@ class SessionNode : public Node {
       hal::Protocol& p = setup.protocol;
       hal::SessionOptions& o = setup.options;
       o.binding = binding_of(ctx);
-      if (o.binding.rfind("wam:", 0) == 0 && o.binding != "wam:emulated") o.operator_prompt = terminal_prompt(ctx.progress_display());
+      if (o.binding.rfind("wam:", 0) == 0 && o.binding != "wam:emulated")
+        o.operator_prompt = terminal_prompt(ctx.progress_display());
       if (ctx.output_wired("commands")) o.transcript = &transcript_;
       const auto workers = ctx.param_json("workers").get<std::int64_t>();
       o.workers = workers < 0 ? ctx.threads() : int(workers);
