@@ -267,11 +267,13 @@ class SessionNode : public Node {
     const double rate = wall > 0 ? double(p.trials_done) / wall : 0.0;
     const double left = rate > 0 ? double(p.trials_total - p.trials_done) / rate : 0.0;
     char line[200];
-    const std::string repeated =
-        p.failed_attempts ? ", " + std::to_string(p.failed_attempts) + " failed grasps repeated" : "";
+    const std::string repeated = p.failed_attempts ? ", " + std::to_string(p.failed_attempts) + " failed grasp" +
+                                                         (p.failed_attempts == 1 ? "" : "s") + " repeated"
+                                                   : "";
     if (final) {  // stays on screen (and in a log) as a line of its own
-      std::snprintf(line, sizeof line, "%lld trials in %.0f s (%.2f trials/s), %.0f s simulated%s",
-                    (long long)p.trials_done, wall, rate, p.sim_seconds, repeated.c_str());
+      std::snprintf(line, sizeof line, "%lld trial%s in %.0f s (%.2f trials/s), %.0f s simulated%s",
+                    (long long)p.trials_done, p.trials_done == 1 ? "" : "s", wall, rate, p.sim_seconds,
+                    repeated.c_str());
       ctx.status("");
       ctx.note(line);
       return;
