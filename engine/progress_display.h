@@ -12,7 +12,7 @@
 // note clears that line, is printed, and the line is drawn again under it. Anywhere else (a log
 // file, CI) notes are lines as well, and a source's status is printed as a line when it first
 // comes and then at most once every `line_interval`, with the last unprinted one at the end: a
-// log of a 40-minute run shows how it went, in tens of lines, not thousands.
+// log of a 40-minute run shows how it went in about a hundred lines, not thousands.
 // Safe to call from the run's threads at once.
 #pragma once
 
