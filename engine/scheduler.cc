@@ -102,7 +102,7 @@ class Run {
   // not count packets for nothing.
   void show_progress(bool final) {
     const auto now = std::chrono::steady_clock::now();
-    if (!final && now - last_progress_ < std::chrono::milliseconds(500) && report_.rounds > 0) return;
+    if (!final && now - last_progress_ < std::chrono::milliseconds(500)) return;
     last_progress_ = now;
     uint64_t packets = 0;
     for (auto n : report_.packets_per_stream) packets += n;
@@ -327,7 +327,7 @@ class Run {
   std::vector<StreamState> streams_;
   std::vector<NodeRuntime> nodes_;
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point last_progress_ = started_;
+  std::chrono::steady_clock::time_point last_progress_{};  // long ago: the first status shows at once
 };
 
 }  // namespace

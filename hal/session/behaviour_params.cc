@@ -6,6 +6,8 @@
 #include <functional>
 #include <stdexcept>
 
+#include "sim/world/yaml_fields.h"
+
 namespace grounded::hal {
 namespace {
 
@@ -68,13 +70,8 @@ std::string fields_near(const std::string& name) {
     if (b == behaviour) mine.push_back(full.substr(b.size() + 1));
     if (std::find(behaviours.begin(), behaviours.end(), b) == behaviours.end()) behaviours.push_back(b);
   }
-  auto joined = [](const std::vector<std::string>& names) {
-    std::string out;
-    for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-    return out;
-  };
-  if (!mine.empty()) return behaviour + "'s fields: " + joined(mine);
-  return "no behaviour '" + behaviour + "' has fields; those that do: " + joined(behaviours);
+  if (!mine.empty()) return behaviour + "'s fields: " + sim::listed(mine);
+  return "no behaviour '" + behaviour + "' has fields; those that do: " + sim::listed(behaviours);
 }
 
 }  // namespace

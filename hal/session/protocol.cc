@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include "hal/session/behaviour_params.h"
-#include "sim/world/experimenter.h"
 #include "sim/world/materials.h"
 #include "sim/world/yaml_fields.h"
 
@@ -24,13 +23,6 @@ const std::set<std::string> kTopKeys = {"protocol", "description", "objects", "s
                                         "drop_points", "grasp_assist", "grasp_retries", "replace_block",
                                         "look_first", "sequence", "record_trial", "colours", "zcam",
                                         "behaviour_params"};
-
-// "a, b, c": the valid names, for a message about one that is not.
-std::string listed(const std::set<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
 
 // "FILE:LINE: field: reason" for a node of the file.
 [[noreturn]] void fail(const std::string& file, const YAML::Node& at, const std::string& field,
@@ -106,7 +98,7 @@ ProtocolStep step(const std::string& file, const YAML::Node& n, const std::strin
   }
   st.behaviour = scalar<std::string>(file, name, field, "a behaviour name");
   if (!kBehaviours.count(st.behaviour))
-    fail(file, name, field, "unknown behaviour '" + st.behaviour + "' (" + listed(kBehaviours) + ")");
+    fail(file, name, field, "unknown behaviour '" + st.behaviour + "' (" + sim::listed(kBehaviours) + ")");
   return st;
 }
 
@@ -180,7 +172,7 @@ Protocol load_protocol(const std::string& path) {
   if (!root.IsMap()) fail(path, root, "protocol", "expected a mapping");
   for (const auto& kv : root)
     if (!kTopKeys.count(kv.first.Scalar()))
-      fail(path, kv.first, kv.first.Scalar(), "unknown key (the keys: " + listed(kTopKeys) + ")");
+      fail(path, kv.first, kv.first.Scalar(), "unknown key (the keys: " + sim::listed(kTopKeys) + ")");
   Protocol p;
   p.file = path;
   if (!root["protocol"]) fail(path, root, "protocol", "missing (the protocol's name)");
@@ -350,8 +342,10 @@ ColourRange colour_range_for(float r, float g, float b, double jitter) {
   return c;
 }
 
-ColourRange colour_range_for(float r, float g, float b) {
-  return colour_range_for(r, g, b, sim::DomainRandomisation{}.colour_jitter);
+ColourRange tracked_colour(const Protocol& protocol, const std::string& key, const Eigen::Vector3f& rgb,
+                           double jitter) {
+  const auto it = protocol.colours.find(key);
+  return it != protocol.colours.end() ? it->second : colour_range_for(rgb[0], rgb[1], rgb[2], jitter);
 }
 
 double grasp_width(const sim::ObjectSpec& object) {

@@ -110,10 +110,13 @@ Protocol load_shipped_protocol(const std::string& name);
 // judged as the camera shows it (sRGB): hue +-16 degrees for saturated colours, a band of low
 // saturation and the colour's brightness for greys, white and black. `jitter` is how far each
 // linear channel of the surface's colour may stray between trials (the experimenter's
-// domain randomisation), which a grey's band of saturation takes in; without it, the
-// simulation's default (sim::DomainRandomisation::colour_jitter).
+// domain randomisation, sim::DomainRandomisation::colour_jitter), which a grey's band of
+// saturation takes in.
 ColourRange colour_range_for(float r, float g, float b, double jitter);
-ColourRange colour_range_for(float r, float g, float b);
+// The colour a trial's tracker follows for `key` ("block", "hand" or an object's base name): the
+// protocol's `colours` entry where it has one, else colour_range_for(rgb, jitter).
+ColourRange tracked_colour(const Protocol& protocol, const std::string& key, const Eigen::Vector3f& rgb,
+                           double jitter);
 
 // How the camera shows a surface of linear albedo (r, g, b) lit at `light` times full light: its
 // sRGB colour in OpenCV's HSV units (H 0..179, S and V 0..255), as the tracker's masks judge it.

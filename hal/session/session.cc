@@ -380,12 +380,10 @@ RecordedInteraction Session::collect(const ProtocolStep& step, const TrialRef& t
         r.audio.samples.insert(r.audio.samples.end(), blocks[i].samples.begin(), blocks[i].samples.end());
     }
   }
-  auto colour_of = [&](const std::string& key, const Eigen::Vector3f& rgb) {
-    const auto it = protocol_.colours.find(key);
-    return it != protocol_.colours.end() ? it->second : colour_range_for(rgb[0], rgb[1], rgb[2]);
-  };
-  r.colours["block"] = colour_of("block", blocks_[t.block].rgb);
-  r.colours["object"] = colour_of(lo.spec.base_name, lo.spec.rgb);
+  // The experimenter knows how far its colour jitter moves each object's colour between trials.
+  const double jitter = experimenter_config_.randomisation.colour_jitter;
+  r.colours["block"] = tracked_colour(protocol_, "block", blocks_[t.block].rgb, jitter);
+  r.colours["object"] = tracked_colour(protocol_, lo.spec.base_name, lo.spec.rgb, jitter);
   if (protocol_.colours.count("hand")) r.colours["hand"] = protocol_.colours.at("hand");
   r.truth.label = lo.label == sim::Label::Container ? "container" : "non-container";
   if (const auto truth = binding_->truth()) {

@@ -174,7 +174,11 @@ class ColorBlobTrackerNode : public Node {
       track.positions.push_back(tracks[f].positions);
       conf.columns.push_back(tracks[f].name);
       conf.values.col(Eigen::Index(f)) = tracks[f].confidence;
-      if (!tracks[f].seen) never_seen_[f].push_back(data::item_name(*split_.meta(), count_));
+      if (!tracks[f].seen) {
+        NeverSeen& n = never_seen_[f];
+        if (n.named.size() < NeverSeen::kNamed) n.named.push_back(data::item_name(*split_.meta(), count_));
+        ++n.count;
+      }
     }
     ctx.emit("track", std::move(track), split_.meta());
     if (ctx.output_wired("confidence")) ctx.emit("confidence", std::move(conf), split_.meta());
@@ -184,14 +188,18 @@ class ColorBlobTrackerNode : public Node {
 
   // One note a feature for the whole run (a block hidden in a tall container is never seen in
   // hundreds of a chapter's interactions), naming the first few.
+  struct NeverSeen {
+    static constexpr size_t kNamed = 3;
+    size_t count = 0;
+    std::vector<std::string> named;  // the first kNamed interactions
+  };
   void note_never_seen(Context& ctx) const {
-    constexpr size_t kNamed = 3;
     const auto& features = tracker_->options().features;
-    for (const auto& [f, items] : never_seen_) {
+    for (const auto& [f, n] : never_seen_) {
       std::string named;
-      for (size_t i = 0; i < std::min(items.size(), kNamed); ++i) named += (i ? ", " : "") + items[i];
-      if (items.size() > kNamed) named += " and " + std::to_string(items.size() - kNamed) + " more";
-      ctx.note("feature '" + features[f].name + "' never seen in " + std::to_string(items.size()) + " of " +
+      for (const auto& item : n.named) named += (named.empty() ? "" : ", ") + item;
+      if (n.count > n.named.size()) named += " and " + std::to_string(n.count - n.named.size()) + " more";
+      ctx.note("feature '" + features[f].name + "' never seen in " + std::to_string(n.count) + " of " +
                std::to_string(count_) + " interactions (their tracks of it are all zeros): " + named);
     }
   }
@@ -199,7 +207,7 @@ class ColorBlobTrackerNode : public Node {
   std::unique_ptr<ColorBlobTracker> tracker_;
   InteractionSplitter split_;
   size_t count_ = 0;
-  std::map<size_t, std::vector<std::string>> never_seen_;  // feature index -> interactions
+  std::map<size_t, NeverSeen> never_seen_;  // by feature index
 };
 GROUNDED_REGISTER_NODE(ColorBlobTrackerNode);
 

@@ -63,10 +63,8 @@ void yaml_known_keys(const YAML::Node& node, const std::string& file, const std:
     bool known = false;
     for (const char* key : keys) known = known || k == key;
     if (known) continue;
-    std::string all;
-    for (const char* key : keys) all += (all.empty() ? "" : ", ") + std::string(key);
-    throw std::invalid_argument(yaml_where(file, kv.first, what) + ": unknown field '" + k + "' (the fields: " + all +
-                                ")");
+    throw std::invalid_argument(yaml_where(file, kv.first, what) + ": unknown field '" + k + "' (the fields: " +
+                                listed(keys) + ")");
   }
 }
 

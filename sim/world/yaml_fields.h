@@ -10,6 +10,14 @@
 
 namespace grounded::sim {
 
+// "a, b, c": the valid names, for a message about one that is not.
+template <class Names>
+std::string listed(const Names& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+  return out;
+}
+
 // The file's YAML, or std::invalid_argument "FILE: cannot read the KIND file" / "FILE:LINE: what
 // the parser says" (the data files, materials and protocols all load through here).
 YAML::Node yaml_load_file(const std::string& path, const std::string& kind);

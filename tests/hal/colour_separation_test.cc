@@ -77,9 +77,9 @@ std::vector<Surface> fixed_surfaces(std::vector<Surface>& hand) {
   return out;
 }
 
+// As a session with the default experimenter gives its trackers.
 ColourRange range_of(const Protocol& p, const std::string& key, const Eigen::Vector3f& rgb) {
-  const auto it = p.colours.find(key);
-  return it != p.colours.end() ? it->second : colour_range_for(rgb[0], rgb[1], rgb[2]);
+  return tracked_colour(p, key, rgb, sim::DomainRandomisation{}.colour_jitter);
 }
 
 class ShippedProtocol : public testing::TestWithParam<std::string> {};

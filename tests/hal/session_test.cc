@@ -152,12 +152,13 @@ TEST(Protocol, TheObjectGraspIsReachGraspLiftTogether) {
 }
 
 TEST(Protocol, ColourRangesFromObjectColours) {
-  const ColourRange red = colour_range_for(0.80f, 0.08f, 0.06f);  // hue ~1 degree: wraps around 0
+  const double d = sim::DomainRandomisation{}.colour_jitter;
+  const ColourRange red = colour_range_for(0.80f, 0.08f, 0.06f, d);  // hue ~1 degree: wraps around 0
   EXPECT_GT(red.h_min, red.h_max);
-  const ColourRange green = colour_range_for(0.10f, 0.55f, 0.15f);  // hue ~127 degrees = 63 in OpenCV units
+  const ColourRange green = colour_range_for(0.10f, 0.55f, 0.15f, d);  // hue ~127 degrees = 63 in OpenCV units
   EXPECT_LE(green.h_min, 63);
   EXPECT_GE(green.h_max, 63);
-  const ColourRange white = colour_range_for(0.95f, 0.95f, 0.95f);
+  const ColourRange white = colour_range_for(0.95f, 0.95f, 0.95f, d);
   EXPECT_EQ(white.h_min, 0);
   EXPECT_EQ(white.h_max, 179);
   EXPECT_LT(white.s_max, 80);
@@ -175,7 +176,7 @@ TEST(Protocol, AGreysSaturationBandTakesInItsColourJitter) {
   EXPECT_TRUE(contains(dark, corner));
   EXPECT_EQ(colour_range_for(0.92f, 0.92f, 0.90f, d).s_max, colour_range_for(0.92f, 0.92f, 0.90f, 0.0).s_max);
   EXPECT_EQ(colour_range_for(0.10f, 0.10f, 0.12f, 0.0).s_max, 46);  // 0.18
-  EXPECT_EQ(colour_range_for(0.10f, 0.10f, 0.12f).s_max, dark.s_max);  // the simulation's jitter is 0.03
+  EXPECT_EQ(dark.s_max, 91);  // its most tinted corner (0.30) + 0.05, of 255
 }
 
 // Two objects, one trial each, the drop and the grasp recorded: the interactions arrive in
@@ -240,6 +241,24 @@ TEST(Session, RecordsTheNamedBehavioursAndSensorsInOrder) {
   EXPECT_EQ(got[4].truth.label, "non-container");
   EXPECT_EQ(session.progress().trials_done, 2);
   EXPECT_TRUE(drop.colours.count("block") && drop.colours.count("object"));
+}
+
+// The session hands its trackers the band its own experimenter's colour jitter calls for: the car
+// trash can's, not the narrow one of an unjittered grey.
+TEST(Session, GivesTheTrackersColoursThatTakeInItsExperimentersJitter) {
+  Session session(load_protocol(write_protocol("look_car", R"(protocol: look_car
+objects: ch5
+select: [car_trash_can]
+trials: 1
+look_first: false
+sequence:
+  - {behaviour: look, record: [rgbd]}
+)")),
+                  SessionOptions{.seed = 3});
+  RecordedInteraction r;
+  ASSERT_TRUE(session.next(r));
+  ASSERT_TRUE(r.colours.count("object"));
+  EXPECT_EQ(r.colours.at("object").s_max, 91);  // Protocol.AGreysSaturationBandTakesInItsColourJitter
 }
 
 std::uint64_t hash_interactions(std::uint64_t seed, const Protocol& protocol = small_protocol()) {

@@ -36,8 +36,9 @@ Error track_still(const std::string& set, const std::string& object, std::uint64
   rig.run_for(0.5);  // settle; frames at 20 fps
   const auto frames = rig.drain_rgbd();
   EXPECT_FALSE(frames.empty());
-  const ColourRange bc = colour_range_for(block.rgb[0], block.rgb[1], block.rgb[2]);
-  const ColourRange oc = colour_range_for(lo.spec.rgb[0], lo.spec.rgb[1], lo.spec.rgb[2]);
+  const double jitter = sim::DomainRandomisation{}.colour_jitter;
+  const ColourRange bc = colour_range_for(block.rgb[0], block.rgb[1], block.rgb[2], jitter);
+  const ColourRange oc = colour_range_for(lo.spec.rgb[0], lo.spec.rgb[1], lo.spec.rgb[2], jitter);
   vision::BlobTrackerOptions o;
   o.features = {{"block", range(bc), 0.0}, {"object", range(oc), 0.0}};
   vision::ColorBlobTracker tracker(o);
