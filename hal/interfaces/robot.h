@@ -5,12 +5,20 @@
 // Sensors a binding does not have are nullptr. Not thread-safe.
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <string>
 
 #include "hal/interfaces/arm.h"
 #include "hal/interfaces/hand.h"
 #include "hal/interfaces/sensors.h"
 
 namespace grounded::hal {
+
+// Where a robot's driver sends the lines it has for the person running it (a real WAM's cycle
+// statistics at the end, a refused real-time priority at the start): a run's progress display
+// in `grounded run`, so that they do not break its status line. May be called from the driver's
+// own threads. Empty: the driver writes them to stderr.
+using RobotLog = std::function<void(const std::string& line)>;
 
 class Robot {
  public:

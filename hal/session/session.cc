@@ -97,6 +97,7 @@ void Session::start(std::unique_ptr<SessionBinding> binding) {
     s.zcam = protocol_records(protocol_, SensorKind::Rgbd);
     s.head_cameras = protocol_records(protocol_, SensorKind::Camera);
     s.operator_prompt = options_.operator_prompt;
+    s.robot_log = options_.robot_log;
     s.wam_bus_monitor = options_.wam_bus_monitor;
     binding = make_session_binding(options_.binding, s);
     own_worlds_ = options_.binding == "sim";

@@ -67,6 +67,7 @@ struct SessionOptions {
   sim::WorldConfig world{};        // base physics settings; seed and grasp_assist are the session's
   std::string binding = "sim";     // "sim", "wam:emulated", "wam:IF" (make_session_binding)
   OperatorPrompt operator_prompt{};  // wam:IF: how the operator is asked to set a trial up
+  RobotLog robot_log{};              // wam:IF, wam:udp: the driver's lines (robot.h); empty: stderr
   wam::VirtualCanBus::Monitor wam_bus_monitor{};  // wam:emulated: sees every frame on the bus (tests)
   // The behaviours' options, "behaviour.field=value" (behaviour_params.h), over the protocol's own
   // (Protocol::behaviour_params) over the defaults (the thesis's values).

@@ -144,7 +144,8 @@ std::string valid_session_bindings() {
 std::unique_ptr<SessionBinding> make_session_binding(const std::string& name, const SessionBindingSettings& settings) {
   if (name == "sim" || name == "wam:emulated") return std::make_unique<SimulatedBinding>(name, settings);
   if (name.rfind("wam:", 0) == 0 && name.size() > 4)
-    return make_robot_only_binding(name, wam::make_wam_robot(name.substr(4)), settings.operator_prompt, settings.experimenter);
+    return make_robot_only_binding(name, wam::make_wam_robot(name.substr(4), settings.robot_log), settings.operator_prompt,
+                                   settings.experimenter);
   if (name.rfind("replay:", 0) == 0)
     throw std::invalid_argument("hal binding '" + name + "': a replay replaces the session by its log; choose it with "
                                 "`grounded run GRAPH --hal " + name + "` (session bindings: " + valid_session_bindings() + ")");

@@ -58,6 +58,7 @@ struct SessionBindingSettings {
   // each camera's frames depend only on its own seed and index, so the others' are unchanged.
   bool zcam = true, head_cameras = true;
   OperatorPrompt operator_prompt;          // wam:IF only; empty: trial set-up is not supported
+  RobotLog robot_log;                      // wam:IF, wam:udp: the driver's lines; empty: stderr
   wam::VirtualCanBus::Monitor wam_bus_monitor;  // wam:emulated only: every frame on its bus (tests)
 };
 

@@ -210,9 +210,16 @@ WamRobot::~WamRobot() {
   cycle_->thread.join();
   driver_.command_safe("the host stopped (robot closed)");
   const CycleStats s = cycle_->stats;
-  std::fprintf(stderr, "wam: cycle thread ran %llu cycles, %llu overruns (woken > %.2f ms late), worst lateness %.3f ms%s\n",
-               static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.overruns),
-               config_.driver.period_s * 250, s.worst_lateness_ns * 1e-6, s.realtime ? "" : " (not real-time)");
+  char line[200];
+  std::snprintf(line, sizeof line, "wam: cycle thread ran %llu cycles, %llu overruns (woken > %.2f ms late), worst lateness %.3f ms%s",
+                static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.overruns),
+                config_.driver.period_s * 250, s.worst_lateness_ns * 1e-6, s.realtime ? "" : " (not real-time)");
+  log(line);
+}
+
+void WamRobot::log(const std::string& line) const {
+  if (config_.log) config_.log(line);
+  else std::fprintf(stderr, "%s\n", line.c_str());
 }
 
 WamRobot::Snapshot WamRobot::snapshot() const {
@@ -322,8 +329,8 @@ void WamRobot::cycle_loop() {
     const int e = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
     stats.realtime = e == 0;
     if (e != 0)
-      std::fprintf(stderr, "wam: SCHED_FIFO %d not permitted (%s): the 500 Hz cycle thread runs at normal priority\n",
-                   config_.realtime_priority, std::strerror(e));
+      log("wam: SCHED_FIFO " + std::to_string(config_.realtime_priority) + " not permitted (" + std::strerror(e) +
+          "): the 500 Hz cycle thread runs at normal priority");
   }
   try {
     driver_.align_first_cycle();  // the first deadline one period after the thread took over
@@ -436,11 +443,12 @@ int udp_port_of(const std::string& spec) {
 }
 }  // namespace
 
-std::unique_ptr<Robot> make_wam_robot(const std::string& spec) {
+std::unique_ptr<Robot> make_wam_robot(const std::string& spec, RobotLog log) {
   if (spec.empty()) throw std::invalid_argument("make_wam_robot: empty spec (want \"emulated\", \"udp:127.0.0.1:PORT\" or a CAN interface such as \"can0\")");
   if (spec == "emulated") return start_emulated(std::make_shared<EmulatedRig>());
   WamRobotConfig c;
   c.threaded_cycle = true;  // wall-clock buses: the cycle on its own thread
+  c.log = std::move(log);
   if (spec.rfind("udp:", 0) == 0) {
     const int port = udp_port_of(spec);
     auto bus = std::make_shared<UdpCanBus>(UdpCanBusOptions{.local_port = 0, .remote_port = port, .learn_remote = false});

@@ -20,7 +20,7 @@
 //     the virtual bus's simulated clock: deterministic, bit-identical for a seed;
 //   - threaded (`threaded_cycle`; the wall-clock buses, UDP and SocketCAN): a dedicated thread
 //     sleeps to absolute CLOCK_MONOTONIC deadlines (clock_nanosleep), one every period, under
-//     SCHED_FIFO where permitted (else one warning line on stderr), whatever the caller does.
+//     SCHED_FIFO where permitted (else one warning line to the config's log), whatever the caller does.
 //     The HAL side never touches the driver: its commands go into a mutex-protected queue that the
 //     thread applies at the start of the next cycle (straight-line paths are re-solved there,
 //     cycle by cycle), and it reads the snapshot the thread publishes after every cycle (joint
@@ -28,7 +28,7 @@
 //     for seconds only delays its own next command. A cycle woken more than a quarter period late
 //     is an overrun (counted, cycle_stats()); one more than a period late trips the driver's
 //     missed-cycle watchdog: arm commanded safe, WamFault. The destructor commands the arm safe
-//     (zero torques, pucks idle), stops the thread and prints its cycle statistics on stderr.
+//     (zero torques, pucks idle), stops the thread and gives its cycle statistics to the log.
 // Not thread-safe itself (one caller thread).
 #pragma once
 #include <memory>
@@ -50,6 +50,7 @@ struct WamRobotConfig {
   std::size_t sample_buffer_capacity = 100000;
   bool threaded_cycle = false;  // run the cycle on its own thread at wall-clock deadlines (see above)
   int realtime_priority = 50;   // SCHED_FIFO priority of that thread (0: do not ask for real time)
+  RobotLog log;                 // the driver's lines (see robot.h); empty: stderr
 };
 
 // What the cycle thread measured (all zero when the cycle is stepped by wait()).
@@ -105,6 +106,7 @@ class WamRobot : public Robot {
   static void apply(WamDriver& d, LinearPath& path, const Command& c);
   void start_cycle_thread();
   void cycle_loop();
+  void log(const std::string& line) const;  // to config_.log, else stderr
   std::shared_ptr<void> owned_;  // first member: destroyed last
   WamRobotConfig config_;
   WamDriver driver_;
@@ -122,8 +124,9 @@ class WamRobot : public Robot {
 // process on that port (threaded cycle; waits up to 5 s for its Shift-Activate); anything else
 // names a SocketCAN interface ("can0", threaded cycle), whose operator presses Shift-Activate.
 // Throws std::invalid_argument for an empty spec or a bad udp host/port (naming it),
-// CanBusError if the interface cannot be opened, WamFault if the WAM does not start.
-std::unique_ptr<Robot> make_wam_robot(const std::string& spec);
+// CanBusError if the interface cannot be opened, WamFault if the WAM does not start. The driver's
+// lines go to `log` (empty: stderr).
+std::unique_ptr<Robot> make_wam_robot(const std::string& spec, RobotLog log = {});
 
 // "emulated" inside a simulation the caller owns (a session whose experimenter resets `world`):
 // the same stack, with the puck emulator's arm and hand in the world (SimWorldPlant), activated

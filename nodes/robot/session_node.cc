@@ -78,6 +78,15 @@ hal::OperatorPrompt terminal_prompt(ProgressDisplay* display) {
   };
 }
 
+// The driver's lines as the node's notes, so that a terminal's status line is not broken by
+// them. The display outlives the graph (`grounded run` finishes it after the run), and so the
+// robot, which says its last line as it closes; without one (a library caller) they go to stderr.
+hal::RobotLog robot_log(const Context& ctx) {
+  ProgressDisplay* display = ctx.progress_display();
+  if (!display) return {};
+  return [display, source = ctx.node_id()](const std::string& line) { display->note(source, line); };
+}
+
 }  // namespace
 
 class SessionNode : public Node {
@@ -136,8 +145,10 @@ class SessionNode : public Node {
       hal::Protocol& p = setup.protocol;
       hal::SessionOptions& o = setup.options;
       o.binding = binding_of(ctx);
-      if (o.binding.rfind("wam:", 0) == 0 && o.binding != "wam:emulated")
+      if (o.binding.rfind("wam:", 0) == 0 && o.binding != "wam:emulated") {
         o.operator_prompt = terminal_prompt(ctx.progress_display());
+        o.robot_log = robot_log(ctx);
+      }
       if (ctx.output_wired("commands")) o.transcript = &transcript_;
       const auto workers = ctx.param_json("workers").get<std::int64_t>();
       o.workers = workers < 0 ? ctx.threads() : int(workers);

@@ -263,15 +263,31 @@ TEST(WamUdp, BadSpecsAndEmulatorArgumentsNameTheField) {
   EXPECT_NE(e.find("did not answer on udp CAN bus"), std::string::npos) << e;
 }
 
+// Also: the driver's own lines (its cycle statistics as the robot closes, a refused SCHED_FIFO)
+// go to the session's robot log, which `grounded run` points at its progress display, and not
+// to stderr, where they would break a terminal's status line.
 TEST(WamUdp, ASessionOnUdpRefusesProtocolsRecordingSensors) {
   EmulatorProcess emulator({"--rigid"});
   Protocol p = load_shipped_protocol("ch5");
   p.objects = {"red_bucket"};
   SessionOptions o;
   o.binding = "wam:udp:127.0.0.1:" + std::to_string(emulator.port);
+  std::mutex mutex;
+  std::vector<std::string> lines;
+  o.robot_log = [&](const std::string& line) {
+    std::lock_guard<std::mutex> g(mutex);  // the SCHED_FIFO line comes from the cycle thread
+    lines.push_back(line);
+  };
+  ::testing::internal::CaptureStderr();
   const std::string e = error_of([&] { Session s(p, o); });
+  const std::string stderr_text = ::testing::internal::GetCapturedStderr();
   if (timing_fault(e)) GTEST_SKIP() << "the machine missed a deadline during start-up: " << e;
   EXPECT_NE(e.find("'drop_block' records audio, but the " + o.binding + " binding has no audio sensor"), std::string::npos) << e;
+
+  EXPECT_EQ(stderr_text.find("wam:"), std::string::npos) << stderr_text;
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back().rfind("wam: cycle thread ran ", 0), 0u) << lines.back();
+  for (const std::string& l : lines) EXPECT_EQ(l.find('\n'), std::string::npos) << "one line each, without its newline";
 }
 
 }  // namespace

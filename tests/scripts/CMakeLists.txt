@@ -19,3 +19,8 @@ add_test(NAME GroundedRun.PrintsPlainLinesIntoALog
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_run_output_test.sh $<TARGET_FILE:grounded>
                  ${PROJECT_SOURCE_DIR}/graphs/examples/occurrence_csv.yaml ${PROJECT_BINARY_DIR}/test-tmp/grounded-run-output)
 set_tests_properties(GroundedRun.PrintsPlainLinesIntoALog PROPERTIES LABELS unit)
+# A real robot's driver lines reach the run's display (the emulated WAM over UDP in a second process).
+add_test(NAME GroundedRun.PrintsTheRobotDriversLinesThroughItsDisplay
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_run_robot_lines_test.sh $<TARGET_FILE:grounded>
+                 $<TARGET_FILE:grounded_wam_emulator> ${PROJECT_BINARY_DIR}/test-tmp/grounded-run-robot-lines)
+set_tests_properties(GroundedRun.PrintsTheRobotDriversLinesThroughItsDisplay PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
