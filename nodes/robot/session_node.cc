@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "engine/progress_display.h"
 #include "engine/registry.h"
 #include "hal/session/session.h"
+#include "hal/session/trial_rate.h"
 #include "nodes/data/image.h"
 #include "nodes/robot/robot_commands.h"
 #include "nodes/robot/session_setup.h"
@@ -153,6 +155,7 @@ class SessionNode : public Node {
       const auto workers = ctx.param_json("workers").get<std::int64_t>();
       o.workers = workers < 0 ? ctx.threads() : int(workers);
       session_ = std::make_unique<hal::Session>(std::move(p), o);
+      rate_ = hal::TrialRate(session_->workers());  // 0 (trials in this process): one at a time
       started_ = std::chrono::steady_clock::now();
       return {};
     });
@@ -275,28 +278,30 @@ class SessionNode : public Node {
     if (!final && p.trials_done == last_shown_) return;
     last_shown_ = p.trials_done;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    const double rate = wall > 0 ? double(p.trials_done) / wall : 0.0;
-    const double left = rate > 0 ? double(p.trials_total - p.trials_done) / rate : 0.0;
+    rate_.finished(p.trials_done, wall);
     char line[200];
     const std::string repeated = p.failed_attempts ? ", " + std::to_string(p.failed_attempts) + " failed grasp" +
                                                          (p.failed_attempts == 1 ? "" : "s") + " repeated"
                                                    : "";
     if (final) {  // stays on screen (and in a log) as a line of its own
       std::snprintf(line, sizeof line, "%lld trial%s in %.0f s (%.2f trials/s), %.0f s simulated%s",
-                    (long long)p.trials_done, p.trials_done == 1 ? "" : "s", wall, rate, p.sim_seconds,
-                    repeated.c_str());
+                    (long long)p.trials_done, p.trials_done == 1 ? "" : "s", wall,
+                    wall > 0 ? double(p.trials_done) / wall : 0.0, p.sim_seconds, repeated.c_str());
       ctx.status("");
       ctx.note(line);
       return;
     }
-    std::snprintf(line, sizeof line, "trial %lld/%lld, %.2f trials/s, %.0f s left, %.0f s simulated%s",
-                  (long long)p.trials_done, (long long)p.trials_total, rate, left, p.sim_seconds, repeated.c_str());
+    const std::optional<double> left = rate_.seconds_left(p.trials_total);
+    const std::string left_text = left ? std::to_string(std::llround(*left)) + " s left" : "time left after a few trials";
+    std::snprintf(line, sizeof line, "trial %lld/%lld, %.2f trials/s, %s, %.0f s simulated%s", (long long)p.trials_done,
+                  (long long)p.trials_total, rate_.per_second(), left_text.c_str(), p.sim_seconds, repeated.c_str());
     ctx.status(line);
   }
 
   hal::RobotTranscript transcript_;  // declared before session_, which records into it
   std::unique_ptr<hal::Session> session_;
   std::chrono::steady_clock::time_point started_;
+  hal::TrialRate rate_{1};
   bool sent_background_ = false;
   double sim_reported_ = 0;
   std::int64_t last_shown_ = -1;
