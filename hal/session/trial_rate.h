@@ -23,6 +23,8 @@ class TrialRate {
   double per_second() const;
   // Seconds until `trials_total` are done; nullopt until the rate is known.
   std::optional<double> seconds_left(std::int64_t trials_total) const;
+  // The number of trials done from which seconds_left is known (as far as is known now).
+  std::int64_t known_from() const { return (round_done_ ? *round_done_ : workers_) + workers_; }
 
  private:
   std::int64_t workers_;

@@ -292,7 +292,8 @@ class SessionNode : public Node {
       return;
     }
     const std::optional<double> left = rate_.seconds_left(p.trials_total);
-    const std::string left_text = left ? std::to_string(std::llround(*left)) + " s left" : "time left after a few trials";
+    const std::string left_text = left ? std::to_string(std::llround(*left)) + " s left"
+                                       : "time left from trial " + std::to_string(rate_.known_from());
     std::snprintf(line, sizeof line, "trial %lld/%lld, %.2f trials/s, %s, %.0f s simulated%s", (long long)p.trials_done,
                   (long long)p.trials_total, rate_.per_second(), left_text.c_str(), p.sim_seconds, repeated.c_str());
     ctx.status(line);

@@ -14,6 +14,7 @@ TEST(TrialRate, CountsFromTheFirstRoundSoStartUpAndPairsDoNotSkewIt) {
   TrialRate r(2);
   EXPECT_EQ(r.per_second(), 0.0);
   EXPECT_FALSE(r.seconds_left(2000));
+  EXPECT_EQ(r.known_from(), 4);
   r.finished(1, 12.5);  // the run's rate would say 2000 trials take 25 000 s
   EXPECT_FALSE(r.seconds_left(2000));
   EXPECT_NEAR(r.per_second(), 1 / 12.5, 1e-12) << "until a round has passed: the rate so far";
@@ -36,6 +37,7 @@ TEST(TrialRate, OneWorkerIsKnownFromItsSecondTrial) {
     TrialRate r(workers);
     r.finished(1, 8.0);  // the first trial with the start-up
     EXPECT_FALSE(r.seconds_left(10));
+    EXPECT_EQ(r.known_from(), 2);
     r.finished(2, 10.0);
     ASSERT_TRUE(r.seconds_left(10));
     EXPECT_NEAR(*r.seconds_left(10), 8 * 2.0, 1e-12);
