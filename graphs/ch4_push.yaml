@@ -15,6 +15,10 @@ params:
   # 16 cm/s moves the object ~3-4 px a frame, so 10 px would never see it move: scaled to 3.
   delta: 3
   width: 5           # box filter width (frames)
+  # 2-means runs per split test of the outcome classes' X-means (cluster.XMeans split_tries). One
+  # (the paper's) can stop at one class on these long-tailed pushes: at seed 2 it did
+  # (docs/reproducing.md, "Other seeds and settings").
+  outcome_split_tries: 1
 hal: {binding: sim}
 nodes:
   - id: session
@@ -39,7 +43,7 @@ nodes:
     outputs: {features: features}
   - id: outcomes
     type: cluster.XMeans
-    params: {k_min: 1, k_max: 6}
+    params: {k_min: 1, k_max: 6, split_tries: "${outcome_split_tries}"}
     inputs: {points: features}
     outputs: {labels: outcome_classes}
   - id: history

@@ -1,5 +1,6 @@
 #include "nodes/cluster/xmeans.h"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,7 @@ void check(const Eigen::MatrixXd& points, const XMeansOptions& o) {
     throw std::invalid_argument("k_max: must be >= k_min (" + std::to_string(o.k_min) + "), got " +
                                 std::to_string(o.k_max));
   }
+  if (o.split_tries < 1) throw std::invalid_argument("split_tries: must be >= 1, got " + std::to_string(o.split_tries));
   if (o.initial_centers) {
     if (o.initial_centers->cols() != points.cols() || o.initial_centers->rows() < 1) {
       throw std::invalid_argument("initial_centers: need at least one row of " +
@@ -53,14 +55,23 @@ Eigen::MatrixXd improve_structure(const Eigen::MatrixXd& X, const KMeansResult& 
     bool split = false;
     if (sizes[j] >= 2 && free_centres > 0) {
       const Eigen::MatrixXd Xr = region(X, model.labels, static_cast<int>(j), sizes[j]);
-      const KMeansResult children = kmeans_columns(Xr, kmeans_plus_plus(Xr, 2, rng, o.candidates), ko);
-      if (children.centers.cols() == 2) {
+      std::optional<KMeansResult> children;
+      double child = 0.0;
+      for (int t = 0; t < o.split_tries; ++t) {  // the best of the tries (ties: the earlier)
+        KMeansResult c = kmeans_columns(Xr, kmeans_plus_plus(Xr, 2, rng, o.candidates), ko);
+        if (c.centers.cols() != 2) continue;
+        const double b = bic(Xr, c.labels, c.centers, o.bic);
+        if (!children || b > child) {
+          children = std::move(c);
+          child = b;
+        }
+      }
+      if (children) {
         const std::vector<int> zeros(static_cast<std::size_t>(sizes[j]), 0);
         const double parent = bic(Xr, zeros, model.centers.col(j), o.bic);
-        const double child = bic(Xr, children.labels, children.centers, o.bic);
         if (parent < child) {
-          out.emplace_back(children.centers.col(0));
-          out.emplace_back(children.centers.col(1));
+          out.emplace_back(children->centers.col(0));
+          out.emplace_back(children->centers.col(1));
           --free_centres;
           split = true;
         }

@@ -3,7 +3,8 @@
 // Algorithm: start from k_min centres (k-means++ seeded, or given), then repeat
 //   improve-params:    Lloyd k-means on all points from the current centres;
 //   improve-structure: for each cluster in index order, run 2-means on its
-//                      points only (k-means++ seeded) and keep the two children
+//                      points only (k-means++ seeded; `split_tries` times, the
+//                      children of the best BIC kept) and keep the two children
 //                      when their BIC (bic.h, on the region's points) is
 //                      STRICTLY greater than the parent's, while the total
 //                      stays <= k_max (free centres go to clusters in index
@@ -39,6 +40,12 @@ struct XMeansOptions {
   BicVariant bic = BicVariant::pelleg_moore;
   std::uint64_t seed = 0;             // k-means++ seeding
   int candidates = 5;                 // k-means++ candidates per centre (pyclustering: 5)
+  // 2-means runs per split test, from fresh k-means++ seeds; the children with the best BIC
+  // are tested. One run (the paper's, pyclustering's) decides a split on whichever local
+  // optimum its seeds fall into: on 1 000 chapter-4 pushes from one class, one such optimum
+  // (an outlier split) is kept and another (the natural halving) refused, so at some seeds
+  // X-means stops at one class. 1 gives the same results as before this option.
+  int split_tries = 1;
   int max_iterations = 200;           // Lloyd iterations per k-means run
   double tolerance = 0.0;             // squared centre move that stops Lloyd; 0 = exact
                                       // convergence (pyclustering's default is 0.025)
@@ -56,7 +63,7 @@ struct XMeansResult {
 
 // points: rows = items, columns = dimensions. Throws std::invalid_argument for
 // an empty matrix, NaN/inf ("points: NaN at row r, column c"), k_min < 1,
-// k_max < k_min, or initial centres of the wrong width.
+// k_max < k_min, split_tries < 1, or initial centres of the wrong width.
 XMeansResult xmeans(const Eigen::MatrixXd& points, const XMeansOptions& options = {});
 
 }  // namespace grounded::cluster

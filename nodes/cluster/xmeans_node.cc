@@ -15,6 +15,10 @@ class XMeansNode : public Node {
         .param_int("k_max", 20, "upper bound on clusters (K_max)", 1, 100000)
         .param_enum("bic", {"pelleg_moore", "pyclustering"}, "pelleg_moore",
                     "BIC: corrected Pelleg-Moore (best global model) or pyclustering's per-cluster variant")
+        .param_int("split_tries", 1,
+                   "2-means runs per split test (fresh k-means++ seeds), the best BIC's children tested; 1: the "
+                   "paper's single run, whose local optimum can refuse a split that another run keeps",
+                   1, 1000)
         .param_int("seed", -1, "k-means++ seed; -1 derives it from the graph seed and node id", -1, 9.0e18)
         .check_not_below("k_max", "k_min");
   }
@@ -24,6 +28,7 @@ class XMeansNode : public Node {
     XMeansOptions options;
     options.k_min = ctx.param<int>("k_min");
     options.k_max = ctx.param<int>("k_max");
+    options.split_tries = ctx.param<int>("split_tries");
     options.bic = ctx.param<std::string>("bic") == "pyclustering" ? BicVariant::pyclustering : BicVariant::pelleg_moore;
     const int64_t seed = ctx.param<int64_t>("seed");
     options.seed = seed >= 0 ? uint64_t(seed) : ctx.seed();

@@ -214,6 +214,52 @@ INSTANTIATE_TEST_SUITE_P(Variants, XMeansBoth,
                                                                          : "pyclustering";
                          });
 
+// The 1 000 pushes of chapter 4 at seed 2 (session 24): f1 in 0..1, f2 in pixels with a long
+// tail and two far outliers. From one class the natural split (the pushes that moved together
+// against the rest) lowers Pelleg and Moore's BIC a little, the outliers' split raises it: with
+// one 2-means run per split test, whichever its seeds fall into decides whether X-means gets
+// past one class (the run itself stopped there).
+Eigen::MatrixXd chapter4_pushes() {
+  std::ifstream in(std::string(GROUNDED_SOURCE_DIR) + "/tests/nodes/cluster/data/ch4_pushes_seed2.csv");
+  std::vector<double> v;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto comma = line.find(',');
+    v.push_back(std::stod(line.substr(0, comma)));
+    v.push_back(std::stod(line.substr(comma + 1)));
+  }
+  Eigen::MatrixXd d(static_cast<Eigen::Index>(v.size() / 2), 2);
+  for (Eigen::Index i = 0; i < d.rows(); ++i) d.row(i) << v[2 * i], v[2 * i + 1];
+  return d;
+}
+
+TEST(XMeans, SeveralSplitTriesDoNotStopAtOneClassWhereOneRunCan) {
+  const Eigen::MatrixXd d = chapter4_pushes();
+  ASSERT_EQ(d.rows(), 1000);
+  int stopped_at_one = 0;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    XMeansOptions o{.k_min = 1, .k_max = 6, .seed = seed};
+    stopped_at_one += xmeans(d, o).k == 1;
+    o.split_tries = 5;
+    EXPECT_GT(xmeans(d, o).k, 1) << "seed " << seed;
+  }
+  std::printf("one 2-means run per split test: one class at %d of 40 seeds\n", stopped_at_one);
+  EXPECT_GT(stopped_at_one, 0) << "the data no longer show what the option is for";
+}
+
+TEST(XMeans, OneSplitTryIsTheDefaultAndNoneIsRefused) {
+  const Eigen::MatrixXd d = chapter4_pushes();
+  XMeansOptions o{.k_min = 1, .k_max = 6, .seed = 3};
+  const XMeansResult a = xmeans(d, o);
+  o.split_tries = 1;
+  const XMeansResult b = xmeans(d, o);
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.bic, b.bic);
+  o.split_tries = 0;
+  EXPECT_THROW(xmeans(d, o), std::invalid_argument);
+}
+
 TEST(XMeans, EmptyClusterIsDropped) {
   // The centre at 1000 attracts no point: k-means drops it instead of keeping
   // an empty cluster (and a NaN centre).
