@@ -16,9 +16,10 @@ params:
   delta: 3
   width: 5           # box filter width (frames)
   # 2-means runs per split test of the outcome classes' X-means (cluster.XMeans split_tries). One
-  # (the paper's) can stop at one class on these long-tailed pushes: at seed 2 it did
-  # (docs/reproducing.md, "Other seeds and settings").
-  outcome_split_tries: 1
+  # (the paper's) can stop at one class on these long-tailed pushes: at seed 2 it did, and every
+  # object then had the same history. Five: 6 classes there, and at seeds 0 and 1 the same
+  # categories as one (docs/reproducing.md, "Other seeds and settings").
+  outcome_split_tries: 5
 hal: {binding: sim}
 nodes:
   - id: session
