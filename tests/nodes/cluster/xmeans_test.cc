@@ -248,7 +248,7 @@ TEST(XMeans, SeveralSplitTriesDoNotStopAtOneClassWhereOneRunCan) {
   EXPECT_GT(stopped_at_one, 0) << "the data no longer show what the option is for";
 }
 
-TEST(XMeans, OneSplitTryIsTheDefaultAndNoneIsRefused) {
+TEST(XMeans, OneSplitTryIsTheDefaultAndZeroIsRefused) {
   const Eigen::MatrixXd d = chapter4_pushes();
   XMeansOptions o{.k_min = 1, .k_max = 6, .seed = 3};
   const XMeansResult a = xmeans(d, o);
