@@ -291,10 +291,13 @@ class SessionNode : public Node {
       ctx.note(line);
       return;
     }
+    // A run too short to learn its rate (fewer trials than two rounds) shows no time left at all.
     const std::optional<double> left = rate_.seconds_left(p.trials_total);
-    const std::string left_text = left ? std::to_string(std::llround(*left)) + " s left"
-                                       : "time left from trial " + std::to_string(rate_.known_from());
-    std::snprintf(line, sizeof line, "trial %lld/%lld, %.2f trials/s, %s, %.0f s simulated%s", (long long)p.trials_done,
+    const std::string left_text = left ? ", " + std::to_string(std::llround(*left)) + " s left"
+                                  : rate_.known_from() < p.trials_total
+                                      ? ", time left from trial " + std::to_string(rate_.known_from())
+                                      : "";
+    std::snprintf(line, sizeof line, "trial %lld/%lld, %.2f trials/s%s, %.0f s simulated%s", (long long)p.trials_done,
                   (long long)p.trials_total, rate_.per_second(), left_text.c_str(), p.sim_seconds, repeated.c_str());
     ctx.status(line);
   }
