@@ -163,6 +163,10 @@ void Context::note(const std::string& text) const {
   if (rt_->shared->progress) rt_->shared->progress->note(rt_->inst->spec.id, text);
 }
 
+void Context::warn(const std::string& text) const {
+  if (rt_->shared->progress) rt_->shared->progress->warn(rt_->inst->spec.id, text);
+}
+
 void Context::status(const std::string& text) const {
   if (rt_->shared->progress) rt_->shared->progress->status(rt_->inst->spec.id, text);
 }

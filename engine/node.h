@@ -137,8 +137,11 @@ class Context {
   // a note is printed once as a line (something worth knowing: a feature never seen, trials
   // skipped); a status is the node's latest state ("trial 18/40, 34 s left"), shown on the
   // terminal's status line, or in a log as a line at most once a minute. An empty status
-  // removes the node's. Both print nothing with --quiet, or where the run has no display.
+  // removes the node's. Both print nothing with --quiet, or where the run has no display. A
+  // warning is a note that --quiet does not silence ("[node] warning: ..."): for what the person
+  // must know to trust the run, as a real robot's control cycle running late.
   void note(const std::string& text) const;
+  void warn(const std::string& text) const;
   void status(const std::string& text) const;
   // The run's display, for a node that must ask the person at the terminal something
   // (ProgressDisplay::begin_question); null where the run has none.

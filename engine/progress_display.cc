@@ -60,6 +60,14 @@ void ProgressDisplay::clear_line() {
 
 void ProgressDisplay::note(std::string_view source, std::string_view text) {
   if (options_.mode == Mode::Off) return;
+  print_line(source, text);
+}
+
+void ProgressDisplay::warn(std::string_view source, std::string_view text) {
+  print_line(source, "warning: " + std::string(text));
+}
+
+void ProgressDisplay::print_line(std::string_view source, std::string_view text) {
   const std::lock_guard lock(mutex_);
   clear_line();
   write("[" + std::string(source) + "] " + std::string(text) + "\n");

@@ -1,10 +1,13 @@
 // What a run tells the person who started it while it runs, on stderr. Display only: nothing here
 // reaches results.json, and wall time is read only to pace the display.
 //
-// Two kinds of text, each from a source (a node id, or "grounded" for the scheduler, whose status
+// Three kinds of text, each from a source (a node id, or "grounded" for the scheduler, whose status
 // comes last on the terminal's line):
 //  - a note: something worth knowing once (a feature never seen, trials skipped, k larger than
 //    the training rows), printed as a line of its own;
+//  - a warning: something the person must know even when they asked for quiet (a real robot's
+//    500 Hz cycle running without real-time priority, or overrunning), printed as a note is,
+//    "[source] warning: ...", in every mode, Off included;
 //  - a status: the source's latest state ("trial 18/40, 0.65 trials/s, 34 s left"), which
 //    replaces its last one; an empty status removes it.
 // On a terminal every status shares one line at the bottom, redrawn at most every `redraw` and
@@ -48,6 +51,7 @@ class ProgressDisplay {
 
   Mode mode() const { return options_.mode; }
   void note(std::string_view source, std::string_view text);
+  void warn(std::string_view source, std::string_view text);  // printed even when Off
   void status(std::string_view source, std::string_view text);
   // A question for the person at the terminal (a real robot's operator), printed whatever the
   // mode, even Off: the status line is cleared and not drawn again until end_question(), after
@@ -65,6 +69,7 @@ class ProgressDisplay {
     Clock::time_point printed_at{};
   };
   Slot& slot(std::string_view source);
+  void print_line(std::string_view source, std::string_view text);  // a note's or a warning's line
   void write(std::string_view text);
   void clear_line();  // terminal: erase a drawn status line
   void draw(bool force);

@@ -16,9 +16,11 @@ namespace grounded::hal {
 
 // Where a robot's driver sends the lines it has for the person running it (a real WAM's cycle
 // statistics at the end, a refused real-time priority at the start): a run's progress display
-// in `grounded run`, so that they do not break its status line. May be called from the driver's
-// own threads. Empty: the driver writes them to stderr.
-using RobotLog = std::function<void(const std::string& line)>;
+// in `grounded run`, so that they do not break its status line. A warning is a line the operator
+// must see even under --quiet: the control cycle ran without real-time priority, or late. May
+// be called from the driver's own threads. Empty: the driver writes them to stderr.
+enum class RobotLogLevel { Note, Warning };
+using RobotLog = std::function<void(RobotLogLevel level, const std::string& line)>;
 
 class Robot {
  public:

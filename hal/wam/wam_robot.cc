@@ -214,11 +214,12 @@ WamRobot::~WamRobot() {
   std::snprintf(line, sizeof line, "wam: cycle thread ran %llu cycles, %llu overruns (woken > %.2f ms late), worst lateness %.3f ms%s",
                 static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.overruns),
                 config_.driver.period_s * 250, s.worst_lateness_ns * 1e-6, s.realtime ? "" : " (not real-time)");
-  log(line);
+  // Late cycles are the operator's business even under --quiet: the arm's commands went out late.
+  log(s.overruns > 0 ? RobotLogLevel::Warning : RobotLogLevel::Note, line);
 }
 
-void WamRobot::log(const std::string& line) const {
-  if (config_.log) config_.log(line);
+void WamRobot::log(RobotLogLevel level, const std::string& line) const {
+  if (config_.log) config_.log(level, line);
   else std::fprintf(stderr, "%s\n", line.c_str());
 }
 
@@ -329,7 +330,7 @@ void WamRobot::cycle_loop() {
     const int e = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
     stats.realtime = e == 0;
     if (e != 0)
-      log("wam: SCHED_FIFO " + std::to_string(config_.realtime_priority) + " not permitted (" + std::strerror(e) +
+      log(RobotLogLevel::Warning, "wam: SCHED_FIFO " + std::to_string(config_.realtime_priority) + " not permitted (" + std::strerror(e) +
           "): the 500 Hz cycle thread runs at normal priority");
   }
   try {

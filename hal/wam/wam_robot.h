@@ -106,7 +106,7 @@ class WamRobot : public Robot {
   static void apply(WamDriver& d, LinearPath& path, const Command& c);
   void start_cycle_thread();
   void cycle_loop();
-  void log(const std::string& line) const;  // to config_.log, else stderr
+  void log(RobotLogLevel level, const std::string& line) const;  // to config_.log, else stderr
   std::shared_ptr<void> owned_;  // first member: destroyed last
   WamRobotConfig config_;
   WamDriver driver_;

@@ -80,13 +80,17 @@ hal::OperatorPrompt terminal_prompt(ProgressDisplay* display) {
   };
 }
 
-// The driver's lines as the node's notes, so that a terminal's status line is not broken by
-// them. The display outlives the graph (`grounded run` finishes it after the run), and so the
-// robot, which says its last line as it closes; without one (a library caller) they go to stderr.
+// The driver's lines as the node's notes, and its warnings as warnings (which --quiet does not
+// silence), so that a terminal's status line is not broken by them. The display outlives the
+// graph (`grounded run` finishes it after the run), and so the robot, which says its last line as
+// it closes; without one (a library caller) they go to stderr.
 hal::RobotLog robot_log(const Context& ctx) {
   ProgressDisplay* display = ctx.progress_display();
   if (!display) return {};
-  return [display, source = ctx.node_id()](const std::string& line) { display->note(source, line); };
+  return [display, source = ctx.node_id()](hal::RobotLogLevel level, const std::string& line) {
+    if (level == hal::RobotLogLevel::Warning) display->warn(source, line);
+    else display->note(source, line);
+  };
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "tests/engine/test_util.h"
+
 namespace grounded {
 namespace {
 
@@ -91,6 +93,50 @@ TEST(ProgressDisplay, QuietPrintsNothingButAQuestionForTheOperator) {
   d.begin_question("[operator] put the block back ");
   d.end_question();
   EXPECT_EQ(f.out, "[operator] put the block back ");
+}
+
+// A warning is a note that quiet does not silence: on a terminal it clears the status line as a
+// note does, and with the display off (--quiet) it is the one line printed.
+TEST(ProgressDisplay, AWarningIsPrintedInEveryModeQuietIncluded) {
+  for (const auto mode : {ProgressDisplay::Mode::Off, ProgressDisplay::Mode::Lines, ProgressDisplay::Mode::Terminal}) {
+    Fixture f;
+    auto d = f.display(mode);
+    d.status("session", "trial 1/4");
+    d.note("tracker", "feature 'block' never seen");
+    f.out.clear();
+    d.warn("session", "wam: SCHED_FIFO 50 not permitted");
+    const std::string line = "[session] warning: wam: SCHED_FIFO 50 not permitted\n";
+    if (mode == ProgressDisplay::Mode::Terminal)
+      EXPECT_EQ(f.out, std::string(kClear) + line + std::string(kClear) + "[grounded] session: trial 1/4");
+    else
+      EXPECT_EQ(f.out, line);
+    d.finish();
+    f.out.clear();
+    d.warn("session", "wam: cycle thread ran 9 cycles, 2 overruns");  // after the run's display ended
+    EXPECT_EQ(f.out, "[session] warning: wam: cycle thread ran 9 cycles, 2 overruns\n");
+  }
+}
+
+// A node's note and warning through a run (Context::note, Context::warn): with the display off
+// (--quiet) only the warning, under the node's name.
+TEST(ProgressDisplay, QuietRunShowsANodesWarningButNotItsNote) {
+  for (const auto mode : {ProgressDisplay::Mode::Off, ProgressDisplay::Mode::Lines}) {
+    Fixture f;
+    auto d = f.display(mode);
+    const auto dir = testing::temp_dir("progress-tell");
+    RunRequest req;
+    req.graph_path = testing::write_graph(dir, R"(graph: tell
+nodes:
+  - {id: count, type: test.Counter, params: {count: 3}, outputs: {out: n}}
+  - {id: tell, type: test.Tell, params: {note: feature never seen, warning: cycle ran late}, inputs: {in: n}}
+)");
+    req.output_dir = dir / "out";
+    req.progress = &d;
+    const RunOutcome out = run_graph_file(req);
+    ASSERT_TRUE(out.ok()) << out.diagnostics.to_string();
+    EXPECT_NE(f.out.find("[tell] warning: cycle ran late\n"), std::string::npos) << f.out;
+    EXPECT_EQ(f.out.find("[tell] feature never seen\n") != std::string::npos, mode == ProgressDisplay::Mode::Lines) << f.out;
+  }
 }
 
 TEST(ProgressDisplay, AQuestionClearsTheStatusLineWhichWaitsForTheAnswer) {

@@ -294,5 +294,27 @@ class Burn : public Node {
 };
 GROUNDED_REGISTER_NODE(Burn);
 
+// Tells the person running it a note and a warning at its first packet (the display's tests).
+class Tell : public Node {
+ public:
+  static Contract contract() {
+    return Contract("test.Tell", "a note and a warning at the first packet")
+        .input("in", "Int64", "values")
+        .param_string("note", "a note", "the note's text")
+        .param_string("warning", "a warning", "the warning's text");
+  }
+  Status process(Context& ctx) override {
+    if (told_) return {};
+    told_ = true;
+    ctx.note(ctx.param<std::string>("note"));
+    ctx.warn(ctx.param<std::string>("warning"));
+    return {};
+  }
+
+ private:
+  bool told_ = false;
+};
+GROUNDED_REGISTER_NODE(Tell);
+
 }  // namespace
 }  // namespace grounded::testing

@@ -274,9 +274,11 @@ TEST(WamUdp, ASessionOnUdpRefusesProtocolsRecordingSensors) {
   o.binding = "wam:udp:127.0.0.1:" + std::to_string(emulator.port);
   std::mutex mutex;
   std::vector<std::string> lines;
-  o.robot_log = [&](const std::string& line) {
+  std::vector<RobotLogLevel> levels;
+  o.robot_log = [&](RobotLogLevel level, const std::string& line) {
     std::lock_guard<std::mutex> g(mutex);  // the SCHED_FIFO line comes from the cycle thread
     lines.push_back(line);
+    levels.push_back(level);
   };
   ::testing::internal::CaptureStderr();
   const std::string e = error_of([&] { Session s(p, o); });
@@ -288,6 +290,13 @@ TEST(WamUdp, ASessionOnUdpRefusesProtocolsRecordingSensors) {
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines.back().rfind("wam: cycle thread ran ", 0), 0u) << lines.back();
   for (const std::string& l : lines) EXPECT_EQ(l.find('\n'), std::string::npos) << "one line each, without its newline";
+  // Warnings (which --quiet does not silence): a refused real-time priority, and cycles that
+  // overran; a cycle thread that kept time is a note.
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const bool refused = lines[i].find("SCHED_FIFO") != std::string::npos;
+    const bool overran = lines[i].find(" 0 overruns") == std::string::npos && lines[i].find("overruns") != std::string::npos;
+    EXPECT_EQ(levels[i] == RobotLogLevel::Warning, refused || overran) << lines[i];
+  }
 }
 
 }  // namespace

@@ -31,5 +31,17 @@ fi
 # The run stopped on the missing operator, or on a deadline this machine missed (the driver's
 # real-time watchdogs at 500 Hz); either way the robot closed and said so.
 grep -Eq 'without an operator at a terminal|WAM fault: ' "$out/stderr" || { cat "$out/stderr"; exit 1; }
-# Every line of the driver's is the session's note, none glued onto another.
-if grep 'wam: ' "$out/stderr" | grep -qv '^\[session\] wam: '; then cat "$out/stderr"; exit 1; fi
+# Every line of the driver's is the session's note or warning, none glued onto another.
+if grep 'wam: ' "$out/stderr" | grep -Eqv '^\[session\] (warning: )?wam: '; then cat "$out/stderr"; exit 1; fi
+# A refused real-time priority is a warning, which --quiet does not silence (the notes it does).
+if grep -q 'SCHED_FIFO' "$out/stderr"; then
+  grep -q '^\[session\] warning: wam: SCHED_FIFO' "$out/stderr" || { cat "$out/stderr"; exit 1; }
+  "$grounded" run "$out/g.yaml" --hal "wam:udp:127.0.0.1:$port" --out "$out/run-quiet" --quiet </dev/null \
+    >"$out/stdout-quiet" 2>"$out/stderr-quiet" || true
+  if ! grep -q '^\[session\] warning: wam: SCHED_FIFO' "$out/stderr-quiet"; then
+    cat "$out/stderr-quiet"
+    if grep -Eq 'did not answer|is silent|did not become READY|did not activate' "$out/stderr-quiet"; then exit 77; fi
+    exit 1
+  fi
+  if grep 'wam: ' "$out/stderr-quiet" | grep -qv '^\[session\] warning: wam: '; then cat "$out/stderr-quiet"; exit 1; fi
+fi
