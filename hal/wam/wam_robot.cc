@@ -220,7 +220,7 @@ WamRobot::~WamRobot() {
 
 void WamRobot::log(RobotLogLevel level, const std::string& line) const {
   if (config_.log) config_.log(level, line);
-  else std::fprintf(stderr, "%s\n", line.c_str());
+  else std::fprintf(stderr, "%s%s\n", level == RobotLogLevel::Warning ? "warning: " : "", line.c_str());
 }
 
 WamRobot::Snapshot WamRobot::snapshot() const {
@@ -330,8 +330,8 @@ void WamRobot::cycle_loop() {
     const int e = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
     stats.realtime = e == 0;
     if (e != 0)
-      log(RobotLogLevel::Warning, "wam: SCHED_FIFO " + std::to_string(config_.realtime_priority) + " not permitted (" + std::strerror(e) +
-          "): the 500 Hz cycle thread runs at normal priority");
+      log(RobotLogLevel::Warning, "wam: SCHED_FIFO " + std::to_string(config_.realtime_priority) + " not permitted (" +
+                                      std::strerror(e) + "): the 500 Hz cycle thread runs at normal priority");
   }
   try {
     driver_.align_first_cycle();  // the first deadline one period after the thread took over
