@@ -220,7 +220,9 @@ INSTANTIATE_TEST_SUITE_P(Variants, XMeansBoth,
 // one 2-means run per split test, whichever its seeds fall into decides whether X-means gets
 // past one class (the run itself stopped there).
 Eigen::MatrixXd chapter4_pushes() {
-  std::ifstream in(std::string(GROUNDED_SOURCE_DIR) + "/tests/nodes/cluster/data/ch4_pushes_seed2.csv");
+  const std::string path = std::string(GROUNDED_SOURCE_DIR) + "/tests/nodes/cluster/data/ch4_pushes_seed2.csv";
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << "cannot read " << path;  // else the tests below would fail on an empty matrix
   std::vector<double> v;
   std::string line;
   while (std::getline(in, line)) {
