@@ -41,7 +41,7 @@ nodes:
     type: cluster.Consensus
     params: {k_min: 2, k_max: 10}
     inputs: {labelings: ["combinations.*.clusters"]}
-    outputs: {labels: unified.k}
+    outputs: {labels: unified.k, method: unified.method}
   - id: evaluate_unified
     type: eval.InformationGain
     inputs: {labels: unified.k, truth: truth}

@@ -22,6 +22,7 @@ class ConsensusNode : public Node {
         .output("labels", "Labels", "consensus cluster of each item (-1 if no labelling labels it)")
         .output("anmi", "Matrix",
                 "average NMI of every candidate: rows are methods, columns k = k_min.. (up to k_max or the item count)")
+        .output("method", "Text", "the consensus function whose labelling won: cspa, hgpa or mcla")
         .param_int("k_min", 2,
                    "smallest number of consensus clusters tried (1 when no labelling splits the items: nothing "
                    "supports a cut)",
@@ -83,6 +84,7 @@ class ConsensusNode : public Node {
 
       ctx.emit("labels", data::Labels{any_named_ ? items_ : std::vector<std::string>{}, r.labels});
       ctx.emit("anmi", anmi_table(r, options));
+      ctx.emit("method", data::Text{to_string(r.method)});
       nlohmann::json candidates = nlohmann::json::array();
       for (const auto& c : r.candidates)
         candidates.push_back({{"method", to_string(c.method)}, {"k", c.k}, {"anmi", c.anmi}});

@@ -101,6 +101,14 @@ inline Status decode(ByteReader& r, TruthLabels& t) {
   return {};
 }
 
+inline void encode(ByteWriter& w, const Text& t) { w.write_string(t.text); }
+inline Status decode(ByteReader& r, Text& t) {
+  auto text = r.read_string();
+  if (!text) return text.error();
+  t.text = std::move(*text);
+  return {};
+}
+
 template <class T>
 void add_serializer(PayloadType& type) {
   type.serialize = [](const void* p) {

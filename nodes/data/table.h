@@ -38,4 +38,10 @@ struct TruthLabels {
   std::vector<std::string> classes;  // class name per item
 };
 
+// "Text": one short string, a choice a node made that is a name rather than a number (the
+// consensus function that won, say), so that eval.Summary can place it beside the figures.
+struct Text {
+  std::string text;
+};
+
 }  // namespace grounded::data

@@ -40,6 +40,8 @@ nlohmann::json truth_json(const void* p) {
   return {{"items", t.items}, {"classes", t.classes}};
 }
 
+nlohmann::json text_json(const void* p) { return static_cast<const Text*>(p)->text; }
+
 }  // namespace
 }  // namespace grounded::data
 
@@ -63,4 +65,9 @@ GROUNDED_REGISTER_TYPE(grounded::data::TruthLabels, "TruthLabels", [](grounded::
   t.ground_truth = true;
   t.to_json = grounded::data::truth_json;
   grounded::data::add_serializer<grounded::data::TruthLabels>(t);
+});
+GROUNDED_REGISTER_TYPE(grounded::data::Text, "Text", [](grounded::PayloadType& t) {
+  t.doc = "one short string: a choice that is a name, not a number (e.g. the consensus function that won)";
+  t.to_json = grounded::data::text_json;
+  grounded::data::add_serializer<grounded::data::Text>(t);
 });

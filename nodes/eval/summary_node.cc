@@ -7,6 +7,7 @@
 //   categories                               -> summary.categories: number of clusters
 // What a packet becomes depends on its type and field name:
 //   Labels, field "misclassified": the item names; other Labels: the number of clusters (labels >= 0);
+//   Text: its string (the consensus function that won, say);
 //   TruthLabels of interactions "<object>/<trial>/<behaviour>": counts per behaviour and class;
 //   Matrix from eval.InformationGain (field "scores"): information_gain, baseline_mean, baseline_sd,
 //   purity, ari; any other one-row Matrix: <field>_<column> for each column (or <field> if it has
@@ -23,7 +24,7 @@ class SummaryNode : public Node {
  public:
   static Contract contract() {
     return Contract("eval.Summary", "Gathers headline figures into results.json, placed by stream name")
-        .input_many("in", "Any", "Labels or Matrix streams; the stream name is the place (see docs/nodes.md)");
+        .input_many("in", "Any", "Labels, Text or Matrix streams; the stream name is the place (see docs/nodes.md)");
   }
 
   Status process(Context& ctx) override {
@@ -62,6 +63,10 @@ class SummaryNode : public Node {
       }
       return {};
     }
+    if (p.holds<data::Text>()) {
+      (*at)[field] = p.get<data::Text>().text;
+      return {};
+    }
     if (p.holds<data::TruthLabels>()) {
       // Ground truth per interaction (hal.Session interaction_truth): counts of each class per
       // behaviour, the item's last part ("<object>/<trial>/<behaviour>").
@@ -74,7 +79,7 @@ class SummaryNode : public Node {
       return {};
     }
     if (!p.holds<data::Table>())
-      return node_error(ctx, "stream '" + stream + "': expects Labels, TruthLabels or a Matrix, got " + p.type().name);
+      return node_error(ctx, "stream '" + stream + "': expects Labels, TruthLabels, Text or a Matrix, got " + p.type().name);
     const auto& t = p.get<data::Table>();
     if (t.values.rows() != 1) return node_error(ctx, "stream '" + stream + "': expects a one-row Matrix");
     for (Eigen::Index c = 0; c < t.values.cols(); ++c) {

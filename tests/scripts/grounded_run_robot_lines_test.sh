@@ -22,7 +22,8 @@ status=0
 "$grounded" run "$out/g.yaml" --hal "wam:udp:127.0.0.1:$port" --out "$out/run" </dev/null >"$out/stdout" 2>"$out/stderr" ||
   status=$?
 [ "$status" -eq 1 ] || { cat "$out/stderr"; exit 1; }
-if ! grep -Eq '^\[session\] wam: cycle thread ran [0-9]+ cycles' "$out/stderr"; then
+# (a warning when a cycle overran: a loaded machine's deadlines, which the display must still show)
+if ! grep -Eq '^\[session\] (warning: )?wam: cycle thread ran [0-9]+ cycles' "$out/stderr"; then
   cat "$out/stderr"
   # A deadline this machine missed before the cycle thread started (wam_udp_test.cc): not the display's fault.
   if grep -Eq 'did not answer|is silent|did not become READY|did not activate' "$out/stderr"; then exit 77; fi

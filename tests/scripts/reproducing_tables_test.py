@@ -59,6 +59,14 @@ class ReproducingTables(unittest.TestCase):
         self.assertTrue(again.startswith("# Title\n\n<!-- tables:begin -->\n### Chapter 4"))
         self.assertTrue(again.endswith("<!-- tables:end -->\n\nprose\n"))
 
+    def test_chapter_5_names_the_consensus_function_where_the_run_does(self):
+        unified = {"k": 2, "misclassified": [], "information_gain": 1.0}
+        write_run(self.dir / "old", {"unified": unified, "combinations": {}}, 100.0)
+        self.assertNotIn("consensus function", self.run_script("--ch5", str(self.dir / "old")))
+        write_run(self.dir / "new", {"unified": dict(unified, method="mcla"), "combinations": {}}, 100.0)
+        self.assertIn("| unified: consensus function (the best of CSPA, HGPA, MCLA) | – | MCLA |",
+                      self.run_script("--ch5", str(self.dir / "new")))
+
     def test_a_copy_of_the_binary_is_shown_as_the_builds(self):
         write_run(self.dir / "ch6", CH6, 200.0, program="/tmp/frozen/bin/grounded")
         text = self.run_script("--ch6", str(self.dir / "ch6"))

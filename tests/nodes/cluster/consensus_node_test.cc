@@ -17,8 +17,9 @@ graph: consensus
 nodes:
   - {id: read, type: io.ReadCsv, params: {path: labelings.csv}, outputs: {table: labelings}}
   - {id: consensus, type: cluster.Consensus, params: )" +
-         params + R"(, inputs: {labelings: labelings}, outputs: {labels: labels, anmi: anmi}}
+         params + R"(, inputs: {labelings: labelings}, outputs: {labels: labels, anmi: anmi, method: method}}
   - {id: labels, type: io.WriteJson, inputs: {in: labels}}
+  - {id: method, type: io.WriteJson, inputs: {in: method}}
   - {id: anmi, type: io.WriteJson, inputs: {in: anmi}}
 )";
 }
@@ -72,6 +73,7 @@ TEST(ConsensusNode, AgreeingLabellingsGiveTheirPartitionWithAnmiOne) {
   const auto& r = results(out);
   EXPECT_EQ(r["labels"], nlohmann::json::parse(R"({"items":["a","b","c","d","e","f"],"labels":[0,0,0,1,1,1]})"));
   EXPECT_EQ(r["consensus"]["method"], "cspa");
+  EXPECT_EQ(r["method"], "cspa") << "the winner's name is emitted as well (Text), for eval.Summary";
   EXPECT_EQ(r["consensus"]["k"], 2);
   EXPECT_EQ(r["consensus"]["clusters"], 2);
   EXPECT_EQ(r["consensus"]["labelings"], 3);

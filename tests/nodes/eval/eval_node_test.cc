@@ -1,7 +1,9 @@
-// eval.InformationGain, eval.Nmi and io.ReadTruth through graphs: a user's
+// eval.InformationGain, eval.Nmi, eval.Summary and io.ReadTruth through graphs: a user's
 // labels CSV (item,label) against human labels (item,class).
 #include <gtest/gtest.h>
 
+#include "engine/payload_type.h"
+#include "nodes/data/table.h"
 #include "tests/nodes/cluster/node_graph_util.h"
 
 namespace grounded {
@@ -135,6 +137,46 @@ RunOutcome run_example(const std::string& name) {
   req.output_dir = std::filesystem::path(GROUNDED_BINARY_DIR) / "test-tmp" / "nodes" / ("example_" + name);
   std::filesystem::remove_all(req.output_dir);
   return run_graph_file(req);
+}
+
+// eval.Summary places each stream by its name: a Matrix of scores as its figures, Labels named
+// "misclassified" as item names, other Labels as their cluster count, Text as its string (here the
+// consensus function that won, as chapter 5's summary.unified.method).
+TEST(SummaryNode, PlacesEachStreamByItsNameAndType) {
+  const std::string graph = R"(
+graph: summary
+nodes:
+  - {id: labels, type: io.ReadCsv, params: {path: labels.csv}, outputs: {table: labels}}
+  - {id: labelings, type: io.ReadCsv, params: {path: labelings.csv}, outputs: {table: labelings}}
+  - {id: truth, type: io.ReadTruth, params: {path: truth.csv}, outputs: {truth: truth}}
+  - {id: ig, type: eval.InformationGain, params: {shuffles: 20}, inputs: {labels: labels, truth: truth},
+     outputs: {scores: unified.scores, misclassified: unified.misclassified}}
+  - {id: consensus, type: cluster.Consensus, params: {k_min: 2, k_max: 3, methods: [cspa, mcla], seed: 3},
+     inputs: {labelings: labelings}, outputs: {labels: unified.k, method: unified.method}}
+  - {id: summary, type: eval.Summary, inputs: {in: ["unified.*"]}}
+)";
+  const char* labelings = "item,audio,vision\na,0,1\nb,0,1\nc,0,1\nd,1,0\ne,1,0\nf,1,0\n";
+  const auto out =
+      run_graph("summary_places", graph, {{"labels.csv", kLabels}, {"truth.csv", kTruth}, {"labelings.csv", labelings}});
+  ASSERT_TRUE(out.ok()) << failure_text(out);
+  const auto& u = out.results_json["summary"]["unified"];
+  EXPECT_NEAR(u["information_gain"].get<double>(), 0.9182958340544896 / 2, 1e-12);
+  EXPECT_TRUE(u.contains("baseline_mean") && u.contains("baseline_sd") && u.contains("purity") && u.contains("ari"))
+      << u.dump();
+  EXPECT_EQ(u["misclassified"], nlohmann::json::parse(R"(["f"])"));
+  EXPECT_EQ(u["k"], 2);
+  EXPECT_EQ(u["method"], "cspa");
+}
+
+TEST(TextType, ByteFormRoundTripsAndItsJsonIsTheString) {
+  const PayloadType* text = PayloadTypeRegistry::instance().find("Text");
+  ASSERT_TRUE(text && text->serializable());
+  const data::Text t{"mcla"};
+  auto back = text->deserialize(text->serialize(&t));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(static_cast<const data::Text*>(back->get())->text, "mcla");
+  EXPECT_EQ(text->to_json(&t), "mcla");
+  EXPECT_FALSE(text->deserialize(std::string_view(text->serialize(&t)).substr(0, 3))) << "a truncated payload";
 }
 
 TEST(ExampleGraphs, RunOnTheirCsvData) {
