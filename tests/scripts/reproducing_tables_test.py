@@ -107,6 +107,37 @@ class ReproducingTables(unittest.TestCase):
         self.assertIn("| – | 0 | defaults | 700 s | 2 | 1 (brown_bucket) | 0.90 | 1 of 2 / 1 of 1 |", rows[0])
         self.assertIn("| – | 1 | `flow=dis` | 300 s | 2 | 0 | 0.90 | – |", rows[1])  # no dependency_edges.csv
 
+    def test_a_run_whose_folder_is_gone_keeps_its_row(self):
+        self.doc.write_text("<!-- seeds:begin -->\nold\n<!-- seeds:end -->\n<!-- t:begin -->\n<!-- t:end -->\n")
+        for name, wall in (("s0", 700.0), ("s1", 300.0)):
+            write_run(self.dir / name, CH6, wall, graph="graphs/ch6_dependency.yaml")
+        self.run_script("--runs", "seeds", str(self.dir / "s0"), str(self.dir / "s1"),
+                        "--times", "t", str(self.dir / "s0"), str(self.dir / "s1"))
+        shutil.rmtree(self.dir / "s0")  # a fresh checkout: runs/ is not in git
+        write_run(self.dir / "s1", dict(CH6, misclassified=[]), 200.0, graph="graphs/ch6_dependency.yaml")
+        text = self.run_script("--runs", "seeds", str(self.dir / "s0"), str(self.dir / "s1"),
+                               "--times", "t", str(self.dir / "s0"), str(self.dir / "s1"))
+        rows = [line for line in text.splitlines() if line.startswith("| `")]
+        self.assertEqual(len(rows), 4, text)
+        self.assertIn("| 700 s | 2 | 1 (brown_bucket) |", rows[0])  # kept
+        self.assertIn("| 200 s | 2 | 0 |", rows[1])  # rewritten from the run
+        self.assertIn("| 700 s | 10 s |", rows[2])
+        self.assertIn("| 200 s | 10 s |", rows[3])
+        self.assertIn("Wall times on test (2 thread(s));", text)
+        # A chapter's table and a sum over runs stay as they are when their runs are gone.
+        write_run(self.dir / "ch6", CH6, 200.0)
+        self.doc.write_text("<!-- tables:begin -->\n<!-- tables:end -->\n" + text)
+        self.run_script("--ch6", str(self.dir / "ch6"))
+        shutil.rmtree(self.dir / "ch6")
+        before = self.doc.read_text()
+        self.assertIn("### Chapter 6", before)
+        self.assertEqual(self.run_script("--ch6", str(self.dir / "ch6")), before)
+        # A run with neither its folder nor a row to keep is an error naming it.
+        r = subprocess.run([sys.executable, SCRIPT, "--runs", "seeds", str(self.dir / "gone"), str(self.dir / "s1"),
+                            "--write", str(self.doc)], capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn(str(self.dir / "gone" / "results.json"), r.stderr)
+
     def test_blocks_tables_sum_the_runs_per_block_and_class(self):
         self.doc.write_text("- a list item:\n\n  <!-- b:begin -->\n  <!-- b:end -->\n")
         for name in ("s0", "s1"):
