@@ -24,7 +24,8 @@ class SummaryNode : public Node {
  public:
   static Contract contract() {
     return Contract("eval.Summary", "Gathers headline figures into results.json, placed by stream name")
-        .input_many("in", "Any", "Labels, Text or Matrix streams; the stream name is the place (see docs/nodes.md)");
+        .input_many("in", "Any",
+                    "Labels, Text, TruthLabels or Matrix streams; the stream name is the place (docs/nodes-cluster.md)");
   }
 
   Status process(Context& ctx) override {
@@ -79,7 +80,8 @@ class SummaryNode : public Node {
       return {};
     }
     if (!p.holds<data::Table>())
-      return node_error(ctx, "stream '" + stream + "': expects Labels, TruthLabels, Text or a Matrix, got " + p.type().name);
+      return node_error(ctx,
+                        "stream '" + stream + "': expects Labels, TruthLabels, Text or a Matrix, got " + p.type().name);
     const auto& t = p.get<data::Table>();
     if (t.values.rows() != 1) return node_error(ctx, "stream '" + stream + "': expects a one-row Matrix");
     for (Eigen::Index c = 0; c < t.values.cols(); ++c) {

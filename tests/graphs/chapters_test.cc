@@ -90,7 +90,8 @@ TEST(Chapter5, TwelveCombinationsConsensusAndNovelObjects) {
   EXPECT_GE(s["unified"]["k"].get<int>(), 1);
   EXPECT_TRUE(s["unified"].contains("information_gain"));
   const std::string method = s["unified"].value("method", "");
-  EXPECT_TRUE(method == "cspa" || method == "hgpa" || method == "mcla") << "the consensus function that won: " << method;
+  EXPECT_TRUE(method == "cspa" || method == "hgpa" || method == "mcla")
+      << "the consensus function that won: " << method;
   EXPECT_EQ(s["novel_total"].get<int>(), 30);
   // Robustness (c): the 12 occurrence vectors concatenated and clustered directly.
   EXPECT_GE(s["concatenated"]["clusters"].get<int>(), 1);
