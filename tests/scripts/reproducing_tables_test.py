@@ -124,6 +124,14 @@ class ReproducingTables(unittest.TestCase):
         self.assertIn("| 700 s | 10 s |", rows[2])
         self.assertIn("| 200 s | 10 s |", rows[3])
         self.assertIn("Wall times on test (2 thread(s));", text)
+        # Every run gone: the rows are kept, and a run left out of the command loses its row.
+        shutil.rmtree(self.dir / "s1")
+        text = self.run_script("--runs", "seeds", str(self.dir / "s1"), "--times", "t", str(self.dir / "s0"))
+        rows = [line for line in text.splitlines() if line.startswith("| `")]
+        self.assertEqual(len(rows), 2, text)
+        self.assertIn("| 200 s | 2 | 0 |", rows[0])
+        self.assertIn("| 700 s | 10 s |", rows[1])
+        self.assertIn("Wall times on test (2 thread(s));", text)
         # A chapter's table and a sum over runs stay as they are when their runs are gone.
         write_run(self.dir / "ch6", CH6, 200.0)
         self.doc.write_text("<!-- tables:begin -->\n<!-- tables:end -->\n" + text)
