@@ -1,12 +1,14 @@
 #include "cli/commands.h"
 
 #include <atomic>
+#include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 #include <opencv2/core/utility.hpp>
 
@@ -41,6 +43,28 @@ bool parse_sets(const std::vector<std::string>& sets, LoadOptions& load) {
   return true;
 }
 
+// --seed as a whole number in 0..2^64-1. Parsed here rather than by CLI11, whose conversion
+// wraps "-1" to 2^64-1 and saturates numbers past the range instead of refusing them.
+bool parse_seed(const std::optional<std::string>& text, LoadOptions& load) {
+  if (!text) return true;
+  std::uint64_t value = 0;
+  const char* end = text->data() + text->size();
+  const auto [at, error] = std::from_chars(text->data(), end, value);
+  if (text->empty() || error != std::errc() || at != end) {
+    std::cerr << "command line: error: --seed " << *text << ": expected a whole number from 0 to "
+              << std::numeric_limits<std::uint64_t>::max() << "\n";
+    return false;
+  }
+  load.seed = value;
+  return true;
+}
+
+// The options every graph command shares (--set, --seed) into `load`; false after printing why.
+bool parse_load_options(const std::vector<std::string>& sets, const std::optional<std::string>& seed,
+                        LoadOptions& load) {
+  return parse_sets(sets, load) && parse_seed(seed, load);
+}
+
 void print(const Diagnostics& d) { std::cerr << d.to_string(); }
 
 }  // namespace
@@ -50,7 +74,8 @@ void Commands::add_to(CLI::App& app) {
     // One value per occurrence, so `--plugin lib.so GRAPH` leaves GRAPH alone.
     sub->add_option("--set", sets, "override a graph param: name=value (repeatable)")->allow_extra_args(false);
     sub->add_option("--plugin", plugins, "load node types from a shared library (repeatable)")->allow_extra_args(false);
-    sub->add_option("--seed", seed, "graph seed (also sets the param 'seed' if the graph has one)");
+    sub->add_option("--seed", seed,
+                    "graph seed, a whole number from 0 to 2^64-1 (also sets the param 'seed' if the graph has one)");
   };
 
   auto* run_cmd = app.add_subcommand("run", "run a graph file");
@@ -157,11 +182,10 @@ void Commands::run(bool replay) {
   if (!load_plugins()) return;
   RunRequest req;
   req.graph_path = graph;
-  if (!parse_sets(sets, req.load)) {
+  if (!parse_load_options(sets, seed, req.load)) {
     exit_code = 2;
     return;
   }
-  if (seed >= 0) req.load.seed = uint64_t(seed);
   req.threads = threads;
   req.output_dir = out;
   if (!record.empty()) req.record_path = record;
@@ -235,11 +259,10 @@ void Commands::show_profile() {
 void Commands::validate() {
   if (!load_plugins()) return;
   LoadOptions load;
-  if (!parse_sets(sets, load)) {
+  if (!parse_load_options(sets, seed, load)) {
     exit_code = 2;
     return;
   }
-  if (seed >= 0) load.seed = uint64_t(seed);
   Diagnostics d;
   const ValidatedGraph g = load_and_validate(graph, load, d);
   if (!d.ok()) {
@@ -306,7 +329,7 @@ void Commands::nodes() {
 void Commands::dot() {
   if (!load_plugins()) return;
   LoadOptions load;
-  if (!parse_sets(sets, load)) {
+  if (!parse_load_options(sets, seed, load)) {
     exit_code = 2;
     return;
   }

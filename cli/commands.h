@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -30,7 +31,7 @@ struct Commands {
   std::string hal;  // run --hal BINDING[:ARG]
   // Results are identical for any count, so use every core unless told otherwise.
   int threads = int(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
-  int64_t seed = -1;
+  std::optional<std::string> seed;  // --seed as given (checked by parse_load_options)
   std::string describe;
   bool json = false;
   bool quiet = false;

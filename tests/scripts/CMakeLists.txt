@@ -24,3 +24,8 @@ add_test(NAME GroundedRun.PrintsTheRobotDriversLinesThroughItsDisplay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_run_robot_lines_test.sh $<TARGET_FILE:grounded>
                  $<TARGET_FILE:grounded_wam_emulator> ${PROJECT_BINARY_DIR}/test-tmp/grounded-run-robot-lines)
 set_tests_properties(GroundedRun.PrintsTheRobotDriversLinesThroughItsDisplay PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+# `--seed` refuses what is not a whole number in 0..2^64-1.
+add_test(NAME GroundedRun.RefusesASeedThatIsNotAWholeNumberInRange
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_seed_test.sh $<TARGET_FILE:grounded>
+                 ${PROJECT_SOURCE_DIR}/graphs/quickstart.yaml ${PROJECT_BINARY_DIR}/test-tmp/grounded-seed)
+set_tests_properties(GroundedRun.RefusesASeedThatIsNotAWholeNumberInRange PROPERTIES LABELS unit)
