@@ -1,6 +1,7 @@
 #include "nodes/cluster/validate.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace grounded::cluster {
@@ -13,6 +14,19 @@ void require_finite(const Eigen::MatrixXd& m, const std::string& name) {
       if (std::isfinite(v)) continue;
       throw std::invalid_argument(name + ": " + (std::isnan(v) ? "NaN" : "infinite value") +
                                   " at row " + std::to_string(r) + ", column " + std::to_string(c));
+    }
+  }
+}
+
+void require_squarable(const Eigen::MatrixXd& m, const std::string& name) {
+  if (m.cwiseAbs().maxCoeff() <= kLargestSquarable) return;
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      if (std::abs(m(r, c)) <= kLargestSquarable) continue;
+      std::ostringstream s;
+      s << name << ": value " << m(r, c) << " at row " << r << ", column " << c << " is too large to cluster (|v| > "
+        << kLargestSquarable << ": squared distances would overflow); rescale the data";
+      throw std::invalid_argument(s.str());
     }
   }
 }

@@ -11,6 +11,12 @@ namespace grounded::cluster {
 // Throws "<name>: NaN at row r, column c" (or "infinite value at ...").
 void require_finite(const Eigen::MatrixXd& m, const std::string& name);
 
+// Throws "<name>: value v at row r, column c is too large to cluster (|v| > 1e+150: ...)" where a
+// finite value is so large that squared distances or sums of squares would overflow a double
+// (to inf, and then NaN), which would otherwise come out as silently wrong clusters.
+void require_squarable(const Eigen::MatrixXd& m, const std::string& name);
+inline constexpr double kLargestSquarable = 1e150;
+
 // Throws "<name>: must be square, got R x C".
 void require_square(const Eigen::MatrixXd& m, const std::string& name);
 

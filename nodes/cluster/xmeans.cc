@@ -16,6 +16,7 @@ void check(const Eigen::MatrixXd& points, const XMeansOptions& o) {
                                 std::to_string(points.cols()) + ")");
   }
   require_finite(points, "points");
+  require_squarable(points, "points");
   if (o.k_min < 1) throw std::invalid_argument("k_min: must be >= 1, got " + std::to_string(o.k_min));
   if (o.k_max < o.k_min) {
     throw std::invalid_argument("k_max: must be >= k_min (" + std::to_string(o.k_min) + "), got " +
@@ -30,6 +31,7 @@ void check(const Eigen::MatrixXd& points, const XMeansOptions& o) {
                                   std::to_string(o.initial_centers->cols()));
     }
     require_finite(*o.initial_centers, "initial_centers");
+    require_squarable(*o.initial_centers, "initial_centers");
   }
 }
 

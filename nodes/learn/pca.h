@@ -34,7 +34,8 @@ struct PcaModel {
 };
 
 // Throws std::invalid_argument for fewer than 2 samples, no features,
-// non-finite values (naming row and column), or bad options.
+// non-finite values or values beyond +-1e150 (naming row and column: check.h),
+// or bad options.
 PcaModel fit_pca(const Eigen::MatrixXd& samples, const PcaOptions& options = {});
 
 // Coordinates of each sample row in the component basis: (x − mean)·components.

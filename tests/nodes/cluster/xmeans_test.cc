@@ -283,6 +283,25 @@ TEST(XMeans, NanNamesRowAndColumn) {
   }
 }
 
+// A finite value whose square overflows would give inf distances and then NaN centres, labels
+// that mean nothing; it is refused, named, before anything is clustered. 1e150 itself is fine.
+TEST(XMeans, RefusesAValueTooLargeToSquareNamingIt) {
+  Eigen::MatrixXd p = simple1();
+  p(2, 0) = -1e200;
+  try {
+    xmeans(p);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "points: value -1e+200 at row 2, column 0 is too large to cluster (|v| > 1e+150: squared distances "
+                 "would overflow); rescale the data");
+  }
+  p(2, 0) = 1e150;
+  const XMeansResult r = xmeans(p);
+  EXPECT_TRUE(std::isfinite(r.sse));
+  EXPECT_TRUE(r.centers.allFinite());
+}
+
 TEST(XMeans, RejectsBadParameters) {
   EXPECT_THROW(xmeans(Eigen::MatrixXd(0, 2)), std::invalid_argument);
   EXPECT_THROW(xmeans(simple1(), {.k_min = 0}), std::invalid_argument);

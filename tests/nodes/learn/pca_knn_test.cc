@@ -134,6 +134,25 @@ TEST(Knn, MatchesScikitLearn) {
   for (int i = 0; i < 40; ++i) EXPECT_EQ(ours[std::size_t(i)], int(out[std::size_t(i)])) << "query " << i;
 }
 
+// A finite value whose square overflows would make the covariance inf and the components NaN
+// (explained variance null in results.json, and every projection NaN); it is refused, named.
+TEST(Pca, RefusesAValueTooLargeToSquareNamingIt) {
+  Eigen::MatrixXd x = Eigen::MatrixXd::Identity(4, 3);
+  x(1, 2) = 1e300;
+  try {
+    fit_pca(x);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "pca: value 1e+300 at row 1, column 2 is too large (|v| > 1e+150: its squares would overflow); "
+                 "rescale the data");
+  }
+  x(1, 2) = 1e150;
+  const PcaModel m = fit_pca(x);
+  EXPECT_TRUE(m.components.allFinite());
+  EXPECT_TRUE(pca_transform(m, x).allFinite());
+}
+
 TEST(Knn, RejectsBadInput) {
   const Eigen::MatrixXd train = Eigen::MatrixXd::Zero(3, 2);
   const std::vector<int> labels = {0, 1, 0};
@@ -142,6 +161,8 @@ TEST(Knn, RejectsBadInput) {
   EXPECT_THROW(knn_predict(train, labels, Eigen::MatrixXd::Zero(1, 3), 1), std::invalid_argument);
   Eigen::MatrixXd q = Eigen::MatrixXd::Zero(2, 2);
   q(1, 0) = INFINITY;
+  EXPECT_THROW(knn_predict(train, labels, q, 1), std::invalid_argument);
+  q(1, 0) = -1e160;  // its squared distance to every row would be inf: all tied
   EXPECT_THROW(knn_predict(train, labels, q, 1), std::invalid_argument);
 }
 

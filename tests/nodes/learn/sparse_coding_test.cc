@@ -201,6 +201,14 @@ TEST(SparseCoding, RejectsBadInput) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("row 2, column 3"), std::string::npos) << e.what();
   }
+  x(2, 3) = 1e200;  // finite, but its square is not: refused rather than coded as NaN
+  try {
+    train_sparse_coding(x);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("value 1e+200 at row 2, column 3 is too large"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
