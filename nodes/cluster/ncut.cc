@@ -17,6 +17,8 @@ void check(const Eigen::MatrixXd& W, const NcutOptions& o) {
   if (W.rows() == 0) throw std::invalid_argument("similarity: empty matrix");
   require_finite(W, "similarity");
   const double scale = std::max(1.0, W.cwiseAbs().maxCoeff());
+  // Degrees and volumes are sums of up to n^2 entries: refuse entries they would overflow at.
+  if (scale > kLargestSquarable) require_squarable(W, "similarity");
   // The first bad entry in row order; the message is built only then (the experience study
   // checks matrices of up to 2000 x 2000 thousands of times).
   const auto at = [](Eigen::Index r, Eigen::Index c) {

@@ -60,7 +60,8 @@ struct NcutResult {
   std::vector<NcutNode> tree;  // tree[0] is the root; parents precede children
 };
 
-// W: square, finite, symmetric (to 1e-9 relative), non-negative similarity.
+// W: square, finite, symmetric (to 1e-9 relative), non-negative similarity, no entry beyond
+// 1e150 (validate.h: the degrees would overflow).
 // Throws std::invalid_argument naming the offending row and column, or the
 // parameter (alpha <= 0, beta outside [0, 1]).
 NcutResult recursive_ncut(const Eigen::MatrixXd& W, const NcutOptions& options = {});

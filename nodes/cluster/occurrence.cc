@@ -48,6 +48,7 @@ Eigen::MatrixXd occurrence(std::span<const int> object_of, std::span<const int> 
 
 Eigen::MatrixXd zscore_columns(const Eigen::MatrixXd& m, int ddof) {
   require_finite(m, "matrix");
+  require_squarable(m, "matrix");  // else the sd is inf and the column silently all zeros
   if (ddof != 0 && ddof != 1) throw std::invalid_argument("ddof: must be 0 or 1, got " + std::to_string(ddof));
   Eigen::MatrixXd z = Eigen::MatrixXd::Zero(m.rows(), m.cols());
   const double denom = static_cast<double>(m.rows() - ddof);

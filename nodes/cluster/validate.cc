@@ -25,7 +25,7 @@ void require_squarable(const Eigen::MatrixXd& m, const std::string& name) {
       if (std::abs(m(r, c)) <= kLargestSquarable) continue;
       std::ostringstream s;
       s << name << ": value " << m(r, c) << " at row " << r << ", column " << c << " is too large to cluster (|v| > "
-        << kLargestSquarable << ": squared distances would overflow); rescale the data";
+        << kLargestSquarable << ": squares and sums would overflow); rescale the data";
       throw std::invalid_argument(s.str());
     }
   }

@@ -12,8 +12,9 @@ namespace grounded::cluster {
 void require_finite(const Eigen::MatrixXd& m, const std::string& name);
 
 // Throws "<name>: value v at row r, column c is too large to cluster (|v| > 1e+150: ...)" where a
-// finite value is so large that squared distances or sums of squares would overflow a double
-// (to inf, and then NaN), which would otherwise come out as silently wrong clusters.
+// finite value is so large that squared distances, sums of squares or a similarity matrix's
+// degrees would overflow a double (to inf, and then NaN or a wrong cut value), which would
+// otherwise come out as silently wrong clusters or figures.
 void require_squarable(const Eigen::MatrixXd& m, const std::string& name);
 inline constexpr double kLargestSquarable = 1e150;
 

@@ -63,6 +63,11 @@ TEST(ZScore, DegenerateAndBadInput) {
     EXPECT_STREQ(e.what(), "matrix: NaN at row 2, column 1");
   }
   EXPECT_THROW(zscore_columns(Eigen::MatrixXd::Ones(3, 2), 2), std::invalid_argument);
+  m(2, 1) = 1e200;  // finite, but its square is not: the sd would be inf and the column all zeros
+  EXPECT_THROW(zscore_columns(m), std::invalid_argument);
+  m(2, 1) = 1e150;
+  EXPECT_TRUE(zscore_columns(m).allFinite());
+  EXPECT_NE(zscore_columns(m)(2, 1), 0.0);
 }
 
 }  // namespace
