@@ -19,7 +19,7 @@ void require_finite(const Eigen::MatrixXd& m, const std::string& name) {
 }
 
 void require_squarable(const Eigen::MatrixXd& m, const std::string& name) {
-  if (m.cwiseAbs().maxCoeff() <= kLargestSquarable) return;
+  if (m.size() == 0 || m.cwiseAbs().maxCoeff() <= kLargestSquarable) return;  // (maxCoeff needs an entry)
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
     for (Eigen::Index c = 0; c < m.cols(); ++c) {
       if (std::abs(m(r, c)) <= kLargestSquarable) continue;

@@ -54,6 +54,7 @@ TEST(ZScore, PerColumnSampleStandardDeviation) {
 
 TEST(ZScore, DegenerateAndBadInput) {
   EXPECT_EQ(zscore_columns(Eigen::MatrixXd::Ones(1, 3)), Eigen::MatrixXd::Zero(1, 3));  // one row
+  EXPECT_EQ(zscore_columns(Eigen::MatrixXd(0, 3)).size(), 0);                            // no rows
   Eigen::MatrixXd m = Eigen::MatrixXd::Ones(3, 2);
   m(2, 1) = std::numeric_limits<double>::quiet_NaN();
   try {
