@@ -8,6 +8,7 @@
 #include <string>
 
 #include "nodes/cluster/validate.h"
+#include "nodes/numeric/matrix_checks.h"
 
 namespace grounded::cluster {
 namespace {
@@ -15,10 +16,8 @@ namespace {
 void check(const Eigen::MatrixXd& W, const NcutOptions& o) {
   require_square(W, "similarity");
   if (W.rows() == 0) throw std::invalid_argument("similarity: empty matrix");
-  require_finite(W, "similarity");
+  numeric::require_usable(W, "similarity");  // degrees and volumes sum up to n^2 entries
   const double scale = std::max(1.0, W.cwiseAbs().maxCoeff());
-  // Degrees and volumes are sums of up to n^2 entries: refuse entries they would overflow at.
-  if (scale > kLargestSquarable) require_squarable(W, "similarity");
   // The first bad entry in row order; the message is built only then (the experience study
   // checks matrices of up to 2000 x 2000 thousands of times).
   const auto at = [](Eigen::Index r, Eigen::Index c) {

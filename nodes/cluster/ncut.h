@@ -61,7 +61,7 @@ struct NcutResult {
 };
 
 // W: square, finite, symmetric (to 1e-9 relative), non-negative similarity, no entry beyond
-// 1e150 (validate.h: the degrees would overflow).
+// 1e150 (numeric/matrix_checks.h: the degrees would overflow).
 // Throws std::invalid_argument naming the offending row and column, or the
 // parameter (alpha <= 0, beta outside [0, 1]).
 NcutResult recursive_ncut(const Eigen::MatrixXd& W, const NcutOptions& options = {});

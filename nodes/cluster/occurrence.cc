@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "nodes/cluster/validate.h"
+#include "nodes/numeric/matrix_checks.h"
 
 namespace grounded::cluster {
 
@@ -47,8 +47,7 @@ Eigen::MatrixXd occurrence(std::span<const int> object_of, std::span<const int> 
 }
 
 Eigen::MatrixXd zscore_columns(const Eigen::MatrixXd& m, int ddof) {
-  require_finite(m, "matrix");
-  require_squarable(m, "matrix");  // else the sd is inf and the column silently all zeros
+  numeric::require_usable(m, "matrix");  // a value past the bound would make the sd inf, the column all zeros
   if (ddof != 0 && ddof != 1) throw std::invalid_argument("ddof: must be 0 or 1, got " + std::to_string(ddof));
   Eigen::MatrixXd z = Eigen::MatrixXd::Zero(m.rows(), m.cols());
   const double denom = static_cast<double>(m.rows() - ddof);

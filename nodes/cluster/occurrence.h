@@ -28,7 +28,7 @@ Eigen::MatrixXd occurrence(std::span<const int> object_of, std::span<const int> 
 // Column-wise z-score: (x - mean) / sd with sd of divisor (rows - ddof); a
 // column with sd = 0 becomes all zeros (it carries no information).
 // ddof = 1 is MATLAB's zscore, ddof = 0 numpy's default. Throws for NaN/inf
-// ("matrix: NaN at row r, column c"), a value beyond +-1e150 (validate.h) or ddof
+// ("matrix: NaN at row r, column c"), a value beyond +-1e150 (numeric/matrix_checks.h) or ddof
 // outside {0, 1}.
 Eigen::MatrixXd zscore_columns(const Eigen::MatrixXd& m, int ddof = 1);
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "nodes/cluster/kmeans.h"
-#include "nodes/cluster/validate.h"
+#include "nodes/numeric/matrix_checks.h"
 
 namespace grounded::cluster {
 namespace {
@@ -15,8 +15,7 @@ void check(const Eigen::MatrixXd& points, const XMeansOptions& o) {
     throw std::invalid_argument("points: empty matrix (" + std::to_string(points.rows()) + " x " +
                                 std::to_string(points.cols()) + ")");
   }
-  require_finite(points, "points");
-  require_squarable(points, "points");
+  numeric::require_usable(points, "points");
   if (o.k_min < 1) throw std::invalid_argument("k_min: must be >= 1, got " + std::to_string(o.k_min));
   if (o.k_max < o.k_min) {
     throw std::invalid_argument("k_max: must be >= k_min (" + std::to_string(o.k_min) + "), got " +
@@ -30,8 +29,7 @@ void check(const Eigen::MatrixXd& points, const XMeansOptions& o) {
                                   std::to_string(o.initial_centers->rows()) + " x " +
                                   std::to_string(o.initial_centers->cols()));
     }
-    require_finite(*o.initial_centers, "initial_centers");
-    require_squarable(*o.initial_centers, "initial_centers");
+    numeric::require_usable(*o.initial_centers, "initial_centers");
   }
 }
 

@@ -63,7 +63,7 @@ struct XMeansResult {
 
 // points: rows = items, columns = dimensions. Throws std::invalid_argument for
 // an empty matrix, NaN/inf ("points: NaN at row r, column c"), a value beyond
-// +-1e150 (its squared distances would overflow: validate.h), k_min < 1,
+// +-1e150 (its squared distances would overflow: numeric/matrix_checks.h), k_min < 1,
 // k_max < k_min, split_tries < 1, or initial centres of the wrong width.
 XMeansResult xmeans(const Eigen::MatrixXd& points, const XMeansOptions& options = {});
 

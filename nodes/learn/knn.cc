@@ -2,7 +2,7 @@
 // uniform weights). See knn.h.
 #include "nodes/learn/knn.h"
 
-#include "nodes/learn/check.h"
+#include "nodes/numeric/matrix_checks.h"
 
 #include <algorithm>
 #include <map>
@@ -54,8 +54,8 @@ std::vector<int> knn_predict(const Eigen::MatrixXd& train, std::span<const int> 
     throw std::invalid_argument("knn: queries have " + std::to_string(queries.cols()) + " features, training rows have " +
                                 std::to_string(train.cols()));
   check_k(train, k);
-  check_values(train, "knn: training data");
-  check_values(queries, "knn: queries");
+  numeric::require_usable(train, "knn: training data");
+  numeric::require_usable(queries, "knn: queries");
   std::vector<int> out(static_cast<std::size_t>(queries.rows()));
   for (Eigen::Index q = 0; q < queries.rows(); ++q) {
     // label -> (votes, rank of its nearest neighbour); ordered: the first maximum is the smallest label

@@ -30,7 +30,7 @@ enum class KnnTies { smallest_label, nearest };
 
 // Predicted label per query row. labels has one entry per training row.
 // Throws std::invalid_argument on mismatched sizes, k outside 1..rows, or
-// non-finite values or values beyond +-1e150 (naming row and column: check.h).
+// non-finite values or values beyond +-1e150 (naming row and column: numeric/matrix_checks.h).
 std::vector<int> knn_predict(const Eigen::MatrixXd& train, std::span<const int> labels, const Eigen::MatrixXd& queries,
                              int k = 3, KnnTies ties = KnnTies::smallest_label);
 

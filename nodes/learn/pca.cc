@@ -2,7 +2,7 @@
 // utils.extmath.svd_flip); see pca.h for the conventions kept.
 #include "nodes/learn/pca.h"
 
-#include "nodes/learn/check.h"
+#include "nodes/numeric/matrix_checks.h"
 
 #include <Eigen/SVD>
 
@@ -16,7 +16,7 @@ PcaModel fit_pca(const Eigen::MatrixXd& samples, const PcaOptions& options) {
   const Eigen::Index n = samples.rows(), d = samples.cols();
   if (n < 2) throw std::invalid_argument("pca: need at least 2 samples (rows), got " + std::to_string(n));
   if (d < 1) throw std::invalid_argument("pca: samples have no features (columns)");
-  check_values(samples, "pca");
+  numeric::require_usable(samples, "pca");
   const Eigen::Index rank_max = std::min(n, d);
   if (options.components < 0 || options.components > rank_max)
     throw std::invalid_argument("pca: components must be in 0.." + std::to_string(rank_max) + ", got " +
@@ -67,7 +67,7 @@ Eigen::MatrixXd pca_transform(const PcaModel& model, const Eigen::MatrixXd& samp
   if (samples.cols() != model.mean.size())
     throw std::invalid_argument("pca_transform: samples have " + std::to_string(samples.cols()) +
                                 " features, the model " + std::to_string(model.mean.size()));
-  check_values(samples, "pca_transform");
+  numeric::require_usable(samples, "pca_transform");
   return (samples.rowwise() - model.mean.transpose()) * model.components;
 }
 

@@ -34,7 +34,7 @@ struct PcaModel {
 };
 
 // Throws std::invalid_argument for fewer than 2 samples, no features,
-// non-finite values or values beyond +-1e150 (naming row and column: check.h),
+// non-finite values or values beyond +-1e150 (naming row and column: numeric/matrix_checks.h),
 // or bad options.
 PcaModel fit_pca(const Eigen::MatrixXd& samples, const PcaOptions& options = {});
 

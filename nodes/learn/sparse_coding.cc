@@ -4,7 +4,7 @@
 // sparse_coding.h.
 #include "nodes/learn/sparse_coding.h"
 
-#include "nodes/learn/check.h"
+#include "nodes/numeric/matrix_checks.h"
 #include "nodes/learn/knn.h"
 
 #include <Eigen/Cholesky>
@@ -127,7 +127,7 @@ Eigen::MatrixXd sparse_encode(const Eigen::MatrixXd& bases, const Eigen::MatrixX
   if (samples.cols() != bases.rows())
     throw std::invalid_argument("sparse_encode: samples have " + std::to_string(samples.cols()) +
                                 " features, the bases " + std::to_string(bases.rows()));
-  check_values(samples, "sparse_encode");
+  numeric::require_usable(samples, "sparse_encode");
   Eigen::MatrixXd weights(samples.rows(), bases.cols());
   for (Eigen::Index r = 0; r < samples.rows(); ++r)
     weights.row(r) = feature_sign_search(bases, samples.row(r).transpose(), gamma).transpose();
@@ -242,7 +242,7 @@ SparseCodingModel train_sparse_coding(const Eigen::MatrixXd& samples, const Spar
     throw std::invalid_argument("sparse_coding: basis_norm must be > 0, got " + std::to_string(options.basis_norm));
   if (options.iterations < 1)
     throw std::invalid_argument("sparse_coding: iterations must be >= 1, got " + std::to_string(options.iterations));
-  check_values(samples, "sparse_coding");
+  numeric::require_usable(samples, "sparse_coding");
   const Eigen::MatrixXd X = samples.transpose();  // m × N, Lee's layout
   double gamma = options.gamma;
   if (options.gamma_scale == GammaScale::DataSd) {

@@ -77,7 +77,7 @@ Eigen::MatrixXd learn_bases_dual(const Eigen::MatrixXd& X, const Eigen::MatrixXd
 
 // Alternate the two steps on the sample rows.
 // Throws std::invalid_argument on empty input, non-finite values or values beyond +-1e150
-// (check.h), or bad options.
+// (numeric/matrix_checks.h), or bad options.
 SparseCodingModel train_sparse_coding(const Eigen::MatrixXd& samples, const SparseCodingOptions& options = {});
 
 // Thesis §4.2.6: code each query against the bases (with the model's l1_weight) and give it

@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "nodes/numeric/matrix_checks.h"
+
 namespace grounded::sequence {
 namespace {
 
@@ -34,14 +36,6 @@ void check_dim(const SomModel& model, Eigen::Index dim, const char* what) {
   if (dim != model.weights.rows())
     throw std::invalid_argument(std::string(what) + ": input has " + std::to_string(dim) + " rows but the SOM has dim " +
                                 std::to_string(model.weights.rows()));
-}
-
-void check_finite(const Eigen::MatrixXd& m, const std::string& what) {
-  for (Eigen::Index c = 0; c < m.cols(); ++c)
-    for (Eigen::Index r = 0; r < m.rows(); ++r)
-      if (!std::isfinite(m(r, c)))
-        throw std::invalid_argument(what + ": non-finite value at row " + std::to_string(r) + ", column " +
-                                    std::to_string(c));
 }
 
 double squared_distance(const double* a, const double* b, Eigen::Index dim) {
@@ -130,7 +124,7 @@ SomModel train_som(std::span<const Eigen::MatrixXd> sequences, const SomOptions&
     if (m.rows() != dim)
       throw std::invalid_argument("som: sequence " + std::to_string(s) + " has " + std::to_string(m.rows()) +
                                   " rows, expected " + std::to_string(dim));
-    check_finite(m, "som: sequence " + std::to_string(s));
+    numeric::require_usable(m, "som: sequence " + std::to_string(s));
     for (Eigen::Index c = 0; c < m.cols(); ++c) all.push_back(m.col(c).data());
   }
   if (all.empty() || dim < 1) throw std::invalid_argument("som: no input columns to train on");
@@ -178,7 +172,7 @@ int best_matching_node(const SomModel& model, const Eigen::Ref<const Eigen::Vect
 
 std::vector<int> map_columns(const SomModel& model, const Eigen::MatrixXd& columns) {
   check_dim(model, columns.rows(), "map_columns");
-  check_finite(columns, "map_columns");
+  numeric::require_usable(columns, "map_columns");
   std::vector<int> states(static_cast<std::size_t>(columns.cols()));
   for (Eigen::Index c = 0; c < columns.cols(); ++c) states[std::size_t(c)] = bmu(model, columns.col(c).data());
   return states;
@@ -186,7 +180,7 @@ std::vector<int> map_columns(const SomModel& model, const Eigen::MatrixXd& colum
 
 double quantization_error(const SomModel& model, const Eigen::MatrixXd& columns) {
   check_dim(model, columns.rows(), "quantization_error");
-  check_finite(columns, "quantization_error");
+  numeric::require_usable(columns, "quantization_error");
   if (columns.cols() == 0) return 0.0;
   double sum = 0.0;
   for (Eigen::Index c = 0; c < columns.cols(); ++c) {

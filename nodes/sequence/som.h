@@ -67,8 +67,9 @@ SomModel make_som(int rows, int cols, int dim);
 int som_update(SomModel& model, const Eigen::Ref<const Eigen::VectorXd>& x, double eta, double sigma);
 
 // Train on the columns of `columns` (dim × n).
-// Throws std::invalid_argument on an empty input, non-finite values (naming
-// row and column), or bad options (naming the option).
+// Throws std::invalid_argument on an empty input, non-finite values or values
+// beyond +-1e150 (naming row and column: numeric/matrix_checks.h), or bad
+// options (naming the option).
 SomModel train_som(const Eigen::MatrixXd& columns, const SomOptions& options = {});
 
 // Train on the columns of several matrices (e.g. one spectrogram per
@@ -79,7 +80,8 @@ SomModel train_som(std::span<const Eigen::MatrixXd> sequences, const SomOptions&
 int best_matching_node(const SomModel& model, const Eigen::Ref<const Eigen::VectorXd>& x);
 
 // State sequence: the best-matching node of every column, in order.
-// Throws std::invalid_argument on a dimension mismatch or non-finite values.
+// Throws std::invalid_argument on a dimension mismatch, non-finite values or
+// values beyond +-1e150.
 std::vector<int> map_columns(const SomModel& model, const Eigen::MatrixXd& columns);
 
 // Mean Euclidean distance from each column to its best-matching node.

@@ -176,7 +176,7 @@ TEST(Ncut, BadInputNamesRowAndColumn) {
   // Finite, but the degrees and volumes would overflow (a cut value of half the true one came out).
   W = triangles() * 1e307;
   EXPECT_EQ(message(W).rfind("similarity: value ", 0), 0u) << message(W);
-  EXPECT_NE(message(W).find("is too large to cluster (|v| > 1e+150"), std::string::npos) << message(W);
+  EXPECT_NE(message(W).find("is too large (|v| > 1e+150"), std::string::npos) << message(W);
   EXPECT_EQ(message(Eigen::MatrixXd::Zero(2, 3)), "similarity: must be square, got 2 x 3");
   EXPECT_EQ(message(triangles(), {.beta = 1.5}).rfind("beta:", 0), 0u);
   EXPECT_EQ(message(triangles(), {.alpha = 0.0}).rfind("alpha:", 0), 0u);

@@ -293,8 +293,8 @@ TEST(XMeans, RefusesAValueTooLargeToSquareNamingIt) {
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "points: value -1e+200 at row 2, column 0 is too large to cluster (|v| > 1e+150: squares and sums "
-                 "would overflow); rescale the data");
+                 "points: value -1e+200 at row 2, column 0 is too large (|v| > 1e+150: squares and sums would "
+                 "overflow); rescale the data");
   }
   p(2, 0) = 1e150;
   const XMeansResult r = xmeans(p);

@@ -144,7 +144,7 @@ TEST(Pca, RefusesAValueTooLargeToSquareNamingIt) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "pca: value 1e+300 at row 1, column 2 is too large (|v| > 1e+150: its squares would overflow); "
+                 "pca: value 1e+300 at row 1, column 2 is too large (|v| > 1e+150: squares and sums would overflow); "
                  "rescale the data");
   }
   x(1, 2) = 1e150;
