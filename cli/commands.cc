@@ -1,17 +1,16 @@
 #include "cli/commands.h"
 
 #include <atomic>
-#include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <limits>
 
 #include <opencv2/core/utility.hpp>
 
+#include "engine/graph_loader.h"
 #include "engine/graph_runner.h"
 #include "engine/progress_display.h"
 #include "engine/record_log_scan.h"
@@ -43,26 +42,19 @@ bool parse_sets(const std::vector<std::string>& sets, LoadOptions& load) {
   return true;
 }
 
-// --seed as a whole number in 0..2^64-1. Parsed here rather than by CLI11, whose conversion
-// wraps "-1" to 2^64-1 and saturates numbers past the range instead of refusing them.
-bool parse_seed(const std::optional<std::string>& text, LoadOptions& load) {
+// --seed as a whole number in 0..2^64-1. Parsed by us (parse_seed) rather than by CLI11, whose
+// conversion wraps "-1" to 2^64-1 and saturates numbers past the range instead of refusing them.
+bool parse_seed_option(const std::optional<std::string>& text, LoadOptions& load) {
   if (!text) return true;
-  std::uint64_t value = 0;
-  const char* end = text->data() + text->size();
-  const auto [at, error] = std::from_chars(text->data(), end, value);
-  if (text->empty() || error != std::errc() || at != end) {
-    std::cerr << "command line: error: --seed " << *text << ": expected a whole number from 0 to "
-              << std::numeric_limits<std::uint64_t>::max() << "\n";
-    return false;
-  }
-  load.seed = value;
-  return true;
+  load.seed = parse_seed(*text);
+  if (!load.seed) std::cerr << "command line: error: --seed " << *text << ": expected " << kSeedRange << "\n";
+  return load.seed.has_value();
 }
 
 // The options every graph command shares (--set, --seed) into `load`; false after printing why.
 bool parse_load_options(const std::vector<std::string>& sets, const std::optional<std::string>& seed,
                         LoadOptions& load) {
-  return parse_sets(sets, load) && parse_seed(seed, load);
+  return parse_sets(sets, load) && parse_seed_option(seed, load);
 }
 
 void print(const Diagnostics& d) { std::cerr << d.to_string(); }

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -363,6 +365,43 @@ class Expander {
     }
   }
 
+  // The run's seed: --seed S, else the graph's param `seed` (the file's value or --set seed=S),
+  // which --seed sets too. Both on one command line would leave one of them unused: an error.
+  void apply_seed(const LoadOptions& options, Scope& scope,
+                  const std::vector<std::pair<std::string, SourceLocation>>& param_order) {
+    const auto set = std::find_if(options.overrides.begin(), options.overrides.end(),
+                                  [](const auto& o) { return o.first == "seed"; });
+    const bool set_seed = set != options.overrides.end() && scope.count("seed");
+    if (options.seed) {
+      if (set_seed)
+        diag_.add("--seed " + std::to_string(*options.seed) + " and --set seed=" + set->second +
+                      ": give the seed once",
+                  {"command line", 0, 0});
+      spec_.seed = *options.seed;
+      if (scope.count("seed")) scope["seed"] = *options.seed;
+      return;
+    }
+    if (set_seed) {  // parsed as --seed is, not as YAML: a seed past 2^63 is still a whole number
+      if (const auto value = parse_seed(set->second)) {
+        spec_.seed = *value;
+        scope["seed"] = *value;
+      } else {
+        diag_.add("--set seed=" + set->second + ": expected " + kSeedRange, {"command line", 0, 0});
+      }
+      return;
+    }
+    const auto it = scope.find("seed");
+    if (it == scope.end()) return;
+    if (it->second.is_number_unsigned() || (it->second.is_number_integer() && it->second.get<int64_t>() >= 0)) {
+      spec_.seed = it->second.get<uint64_t>();
+      return;
+    }
+    const auto where = std::find_if(param_order.begin(), param_order.end(),
+                                    [](const auto& p) { return p.first == "seed"; });
+    diag_.add("param 'seed': expected " + std::string(kSeedRange) + ", got " + it->second.dump(),
+              where != param_order.end() ? where->second : SourceLocation{file_, 0, 0});
+  }
+
   void load(const std::string& text, const std::string& file, const LoadOptions& options) {
     file_ = file;
     dir_ = fs::path(file).parent_path().string();
@@ -407,15 +446,7 @@ class Expander {
       }
       scope[name] = parsed.IsNull() ? json(text_value) : to_json(parsed, {});
     }
-    if (options.seed) {
-      spec_.seed = *options.seed;
-      if (scope.count("seed")) scope["seed"] = *options.seed;
-    } else if (auto it = scope.find("seed"); it != scope.end()) {
-      if (it->second.is_number_integer() && it->second.get<int64_t>() >= 0)
-        spec_.seed = it->second.get<uint64_t>();
-      else
-        diag_.add("param 'seed' must be a non-negative integer", {file_, 0, 0});
-    }
+    apply_seed(options, scope, param_order);
     for (const auto& [name, where] : param_order) spec_.params[name] = scope[name];
 
     if (const auto name = root["graph"])
@@ -449,6 +480,14 @@ GraphSpec load_graph_text(const std::string& text, const std::string& file_name,
   GraphSpec spec;
   Expander(diagnostics, spec).load(text, file_name, options);
   return spec;
+}
+
+std::optional<uint64_t> parse_seed(const std::string& text) {
+  uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [at, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || at != end) return std::nullopt;
+  return value;
 }
 
 GraphSpec load_graph_file(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics) {

@@ -203,14 +203,17 @@ RunOutcome run_graph_file(const RunRequest& request) {
     replay_header = reader->header();
     std::vector<std::pair<std::string, std::string>> overrides;
     const json recorded_params = replay_header.value("params", json::object());
+    auto set_explicitly = [&](const std::string& name) {
+      return std::any_of(load.overrides.begin(), load.overrides.end(), [&](const auto& o) { return o.first == name; });
+    };
     for (const auto& [k, v] : recorded_params.items()) {
-      const bool explicit_set = std::any_of(load.overrides.begin(), load.overrides.end(),
-                                            [&](const auto& o) { return o.first == k; });
-      if (!explicit_set) overrides.emplace_back(k, v.dump());
+      // The param `seed` comes back as the recorded seed (below), which sets it too.
+      if (k != "seed" && !set_explicitly(k)) overrides.emplace_back(k, v.dump());
     }
     overrides.insert(overrides.end(), load.overrides.begin(), load.overrides.end());
     load.overrides = std::move(overrides);
-    if (!load.seed && replay_header.contains("seed")) load.seed = replay_header["seed"].get<uint64_t>();
+    if (!load.seed && !set_explicitly("seed") && replay_header.contains("seed"))
+      load.seed = replay_header["seed"].get<uint64_t>();
   }
 
   ValidatedGraph graph = load_and_validate(request.graph_path, load, outcome.diagnostics);

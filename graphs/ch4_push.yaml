@@ -10,6 +10,7 @@ params:
   behaviour_params: []  # behaviour options other than the defaults, e.g. [shake.duration_s=3] (docs/hal.md)
   grasp_assist: protocol  # the sim's grasp assist: protocol (its setting: on), on or off
   trials: 100        # pushes per object (thesis: 100)
+  seed: 0           # the run's seed: the experimenter's placements, the looks, every draw (= --seed S)
   # px: moving when displaced more than this between two consecutive frames. The thesis's 10 px
   # belongs to its ZCam placement; the simulated ZCam sees 10 cm of push as ~35 px, and a push of
   # 16 cm/s moves the object ~3-4 px a frame, so 10 px would never see it move: scaled to 3.

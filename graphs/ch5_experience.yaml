@@ -11,6 +11,7 @@ description: >
   occurrence, X-means and consensus as in ch5_multimodal.
 params:
   data: runs/ch5      # output folder of a ch5_multimodal run, relative to where grounded runs
+  seed: 0             # the run's seed: every draw of the repeats (= --seed S)
   behaviours: [drop_block, grasp_object, move_right, shake, flip, drop_object]
   per_object: [10, 20, 30, 40, 50, 60, 70, 80, 90, 100]   # N (capped at what the run recorded)
   repeats: 100        # random draws per N (thesis: 100)

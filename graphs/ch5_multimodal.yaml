@@ -11,6 +11,7 @@ params:
   behaviour_params: []  # behaviour options other than the defaults, e.g. [shake.duration_s=3] (docs/hal.md)
   grasp_assist: protocol  # the sim's grasp assist: protocol (its setting: on), on or off
   trials: 100      # interactions per object and behaviour (thesis: 100)
+  seed: 0           # the run's seed: the experimenter's placements, the looks, every draw (= --seed S)
   behaviours: [drop_block, grasp_object, move_right, shake, flip, drop_object]
   som_rows: 6
   som_cols: 6

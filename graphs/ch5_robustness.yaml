@@ -9,6 +9,7 @@ description: >
   Runs take sub-matrices of the saved similarity matrices: nothing is simulated or aligned again.
 params:
   data: runs/ch5      # output folder of a ch5_multimodal run, relative to where grounded runs
+  seed: 0             # the run's seed: every draw of the repeats (= --seed S)
   behaviours: [drop_block, grasp_object, move_right, shake, flip, drop_object]
   repeats: 10         # repeats of checks a and b (thesis: 10)
   skewed_keep: 4      # check a: non-containers kept (thesis: 4 of 10)

@@ -12,6 +12,7 @@ params:
   grasp_assist: protocol  # the sim's grasp assist: protocol (its setting: on), on or off
   blocks: []        # a subset of the five blocks; [] = all of them
   trials: 1          # trials per object and block (thesis: 1, i.e. 5 per object)
+  seed: 0           # the run's seed: the experimenter's placements, the looks, every draw (= --seed S)
   flow: farneback    # the flow cap's dense flow; dis: the run in a third of the time, a little worse (docs/reproducing.md)
   window: 45
   alpha: 0.05

@@ -64,6 +64,27 @@ TEST(Determinism, SeedChangesTheResult) {
   EXPECT_NE(deterministic_part(run(dir, 1, {}, {}, 7)), deterministic_part(run(dir, 1, {}, {}, 8)));
 }
 
+// The graph's param `seed` (this graph has one): a replay takes the recorded seed unless the
+// command line gives one, as --seed S or as --set seed=S, and either gives what a run at S gives.
+TEST(Replay, TheSeedOnTheCommandLineWinsOverTheRecordedOne) {
+  const auto dir = temp_dir("replay-seed");
+  write_graph(dir, kGraph);
+  const auto log = (dir / "run.glog").string();
+  const auto recorded = run(dir, 1, log);
+  const auto at_8 = run(dir, 1, {}, {}, 8);
+  EXPECT_EQ(deterministic_part(run(dir, 2, {}, log)), deterministic_part(recorded));
+  EXPECT_EQ(deterministic_part(run(dir, 2, {}, log, 8)), deterministic_part(at_8));
+  RunRequest req;
+  req.graph_path = (dir / "graph.yaml").string();
+  req.output_dir = dir / "out-replay-set-seed";
+  req.replay_path = log;
+  req.load.overrides = {{"seed", "8"}};
+  const RunOutcome by_set = run_graph_file(req);
+  ASSERT_TRUE(by_set.ok()) << by_set.diagnostics.to_string();
+  EXPECT_EQ(deterministic_part(by_set), deterministic_part(at_8));
+  EXPECT_EQ(by_set.results_json["provenance"]["seed"], 8);
+}
+
 TEST(Replay, ReplayOfACutLogUsesEveryWholeRecord) {
   const auto dir = temp_dir("replay-cut");
   write_graph(dir, kGraph);

@@ -45,6 +45,23 @@ INSTANTIATE_TEST_SUITE_P(Graphs, ShippedGraph, ::testing::ValuesIn(shipped_graph
   return name;
 });
 
+// Issue 7: each chapter graph takes `--set seed=S` (the run's seed, as `--seed S`), and those
+// that simulate take `--set trials=N`.
+TEST(ChapterGraphs, TakeSetSeedAndSetTrials) {
+  for (const char* name : {"ch4_push", "ch5_multimodal", "ch5_robustness", "ch5_experience", "ch6_dependency"}) {
+    SCOPED_TRACE(name);
+    LoadOptions o;
+    o.overrides = {{"seed", "5"}};
+    const std::string graph(name);
+    if (graph != "ch5_robustness" && graph != "ch5_experience") o.overrides.emplace_back("trials", "3");
+    Diagnostics d;
+    const ValidatedGraph g = load_and_validate((fs::path(GROUNDED_SOURCE_DIR) / "graphs" / (graph + ".yaml")).string(), o, d);
+    ASSERT_TRUE(d.ok()) << d.to_string();
+    EXPECT_EQ(g.spec.seed, 5u);
+    if (o.overrides.size() == 2) EXPECT_EQ(g.spec.params.at("trials"), 3);
+  }
+}
+
 TEST(Quickstart, FindsTheThreeBlobs) {
   RunRequest req;
   req.graph_path = (fs::path(GROUNDED_SOURCE_DIR) / "graphs/quickstart.yaml").string();

@@ -16,7 +16,8 @@ SCRIPT = sys.argv.pop(1) if len(sys.argv) > 1 else "scripts/reproducing-tables"
 
 def write_run(folder, summary, wall_s, program="grounded", graph="x.yaml", seed=0, sets=()):
     folder.mkdir(parents=True, exist_ok=True)
-    command = [program, "run", graph, "--seed", str(seed)] + [x for a in sets for x in ("--set", a)]
+    seed_flag = [] if any(a.startswith("seed=") for a in sets) else ["--seed", str(seed)]  # one or the other
+    command = [program, "run", graph] + seed_flag + [x for a in sets for x in ("--set", a)]
     provenance = {"command_line": command, "params": {"trials": 1}, "seed": seed, "graph_file": graph,
                   "wall_s": wall_s, "sim_s": 10.0, "host": "test", "threads": 2}
     (folder / "results.json").write_text(json.dumps({"summary": summary, "provenance": provenance}))
@@ -95,8 +96,9 @@ class ReproducingTables(unittest.TestCase):
     def test_runs_tables_have_a_row_per_run_with_its_settings(self):
         self.doc.write_text("# T\n\n<!-- seeds:begin -->\nold\n<!-- seeds:end -->\n\nprose\n")
         write_run(self.dir / "s0", CH6, 700.0, graph="graphs/ch6_dependency.yaml", seed=0)
+        # The seed given as --set seed=1 is the seed column's, not a setting.
         write_run(self.dir / "s1", dict(CH6, misclassified=[]), 300.0, graph="graphs/ch6_dependency.yaml", seed=1,
-                  sets=["flow=dis"])
+                  sets=["seed=1", "flow=dis"])
         # Two container trials (20 and 19 windows with 3 edges: only the first counts) and a flipped one.
         self.write_ch6_tables(self.dir / "s0", {"pot/0": 20, "pot/1": 19, "pot/flipped/0": 25})
         text = self.run_script("--runs", "seeds", str(self.dir / "s0"), str(self.dir / "s1"))
