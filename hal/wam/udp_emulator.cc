@@ -3,6 +3,7 @@
 #include <sched.h>
 
 #include <cerrno>
+#include <charconv>
 #include <csignal>
 #include <cstring>
 #include <cmath>
@@ -60,9 +61,12 @@ UdpEmulatorOptions parse_udp_emulator_args(const std::vector<std::string>& a) {
       o.port = static_cast<int>(p);
       port_given = true;
     } else if (f == "--seed") {
-      const double s = number(a, i, f);
-      if (s != std::floor(s) || s < 0 || s > 1.8e19) throw std::invalid_argument("wam-emulator: --seed " + a[i] + ": want an integer >= 0");
-      o.seed = static_cast<std::uint64_t>(s);
+      // Read as an integer, not through a double: past 2^53 a double would change the seed.
+      if (i + 1 >= a.size()) throw std::invalid_argument("wam-emulator: --seed needs a value");
+      const std::string& v = a[++i];
+      const auto [at, error] = std::from_chars(v.data(), v.data() + v.size(), o.seed);
+      if (v.empty() || error != std::errc() || at != v.data() + v.size())
+        throw std::invalid_argument("wam-emulator: --seed " + v + ": want a whole number from 0 to 18446744073709551615");
     } else if (f == "--rigid") {
       o.rigid = true;
     } else if (f == "--activate-after") {

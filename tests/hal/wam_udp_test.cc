@@ -244,6 +244,14 @@ TEST(WamUdp, BadSpecsAndEmulatorArgumentsNameTheField) {
   EXPECT_NE(error_of([] { parse_udp_emulator_args({"--udp", "x"}); }).find("--udp 'x'"), std::string::npos);
   EXPECT_NE(error_of([] { parse_udp_emulator_args({"--udp", "99999"}); }).find("0..65535"), std::string::npos);
   EXPECT_NE(error_of([] { parse_udp_emulator_args({"--seed", "1"}); }).find("--udp PORT is required"), std::string::npos);
+  // Seeds past 2^53 stay exact; a sign, a fraction or a number past 2^64-1 is refused.
+  EXPECT_EQ(parse_udp_emulator_args({"--udp", "0", "--seed", "18446744073709551615"}).seed, UINT64_MAX);
+  EXPECT_EQ(parse_udp_emulator_args({"--udp", "0", "--seed", "9007199254740993"}).seed, 9007199254740993u);
+  for (const char* bad : {"-1", "2.5", "18446744073709551616", "1e3", ""})
+    EXPECT_NE(error_of([&] { parse_udp_emulator_args({"--udp", "0", "--seed", bad}); })
+                  .find(std::string("--seed ") + bad + ": want a whole number from 0 to 18446744073709551615"),
+              std::string::npos)
+        << bad;
   EXPECT_NE(error_of([] { parse_udp_emulator_args({"--udp", "0", "--fast"}); }).find("unknown argument '--fast'"),
             std::string::npos);
   // The process: non-zero exit and the message on stderr.
