@@ -217,18 +217,20 @@ void Commands::run(bool replay) {
     exit_code = 2;
     return;
   }
+  // Interrupted, a node may then fail for want of the data the stopped sources never sent (a
+  // session's truth labels, say): the interrupt is what the user needs to read first.
+  const bool interrupted = outcome.results_json.value("interrupted", false);
+  if (interrupted)
+    std::cerr << "interrupted: the sources were stopped early; results.json holds what was processed until then\n";
   if (!outcome.status) {
-    std::cerr << outcome.status.error().to_string() << "\n";
+    std::cerr << (interrupted ? "after the interrupt: " : "") << outcome.status.error().to_string() << "\n";
     std::cerr << "partial results: " << (outcome.output_dir / "results.json").string() << "\n";
-    exit_code = 1;
+    exit_code = interrupted ? 130 : 1;
     return;
   }
   std::cout << (outcome.output_dir / "results.json").string() << "\n";
   if (profile) std::cerr << format_profile(outcome.results_json);
-  if (outcome.results_json.value("interrupted", false)) {
-    std::cerr << "interrupted: the sources were stopped early; results.json holds what was processed until then\n";
-    exit_code = 130;
-  }
+  if (interrupted) exit_code = 130;
 }
 
 void Commands::show_profile() {

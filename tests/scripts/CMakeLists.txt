@@ -29,3 +29,8 @@ add_test(NAME GroundedRun.RefusesASeedThatIsNotAWholeNumberInRange
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_seed_test.sh $<TARGET_FILE:grounded>
                  ${PROJECT_SOURCE_DIR}/graphs/quickstart.yaml ${PROJECT_BINARY_DIR}/test-tmp/grounded-seed)
 set_tests_properties(GroundedRun.RefusesASeedThatIsNotAWholeNumberInRange PROPERTIES LABELS unit)
+# Ctrl-C during a run: complete log, results.json marked interrupted, the interrupt said first, exit 130.
+add_test(NAME GroundedRun.AnInterruptKeepsWhatWasRecordedAndSaysSo
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_interrupt_test.sh $<TARGET_FILE:grounded>
+                 ${PROJECT_SOURCE_DIR}/graphs/ch6_dependency.yaml ${PROJECT_BINARY_DIR}/test-tmp/grounded-interrupt)
+set_tests_properties(GroundedRun.AnInterruptKeepsWhatWasRecordedAndSaysSo PROPERTIES LABELS graph TIMEOUT 600)
