@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -76,6 +77,12 @@ bool parse_number(const std::string& s, double& out) {
   const char* first = s.data() + b;
   if (*first == '+') ++first;
   const auto r = std::from_chars(first, s.data() + e, out);
+  if (r.ec == std::errc::result_out_of_range && r.ptr == s.data() + e) {
+    // A number past the doubles (1e999, 1e-999): strtod gives what it rounds to, +-inf (then
+    // refused as non-finite) or the nearest subnormal or zero, where from_chars gives up.
+    out = std::strtod(std::string(first, s.data() + e).c_str(), nullptr);
+    return true;
+  }
   return r.ec == std::errc() && r.ptr == s.data() + e;
 }
 
@@ -85,6 +92,10 @@ data::Table parse_csv_table(const std::string& text, const std::string& name, bo
   std::vector<int> line_of;
   auto rows = split(text, name, line_of);
   if (rows.empty()) throw std::invalid_argument(name + ": empty CSV file");
+  // A header alone would read as a table of no rows whose names column cannot be told (it is
+  // found from the first row's first cell), and the error would surface far downstream.
+  if (header && rows.size() == 1)
+    throw std::invalid_argument(name + ":" + std::to_string(line_of[0]) + ": a header and no rows");
   data::Table t;
   size_t first = 0;
   if (header) {

@@ -10,7 +10,7 @@
 namespace grounded::io {
 
 // Throws std::invalid_argument("FILE:LINE:COL: ...") on malformed input:
-// ragged rows, non-numeric cells, NaN/inf cells, an empty file.
+// ragged rows, non-numeric cells, NaN/inf cells, an empty file, a header with no rows.
 data::Table read_csv_table(const std::string& path, bool header);
 data::Table parse_csv_table(const std::string& text, const std::string& name, bool header);
 
