@@ -30,7 +30,7 @@ class OccurrenceNode : public Node {
   }
 
   Status process(Context& ctx) override {
-    return data::guarded(ctx, "outcomes", [&]() -> Status {
+    return data::guarded(ctx, "", [&]() -> Status {  // labels_of names the port itself
       const data::Labels outcomes = data::labels_of(ctx.packet("outcomes"), "outcomes");
       if (outcomes.items.empty() && !outcomes.labels.empty())
         return node_error(ctx, "outcomes: the items are unnamed; name them <object>/<trial> to group by object");

@@ -66,8 +66,9 @@ TEST(OccurrenceNode, NamesTheItemAboveTheClassCount) {
 
 TEST(OccurrenceNode, RefusesAMatrixOfSeveralColumns) {
   const auto out = run_graph("occurrence_cols", graph("{}"), {{"outcomes.csv", "item,x,y\ncup/0,0,1\n"}});
-  EXPECT_NE(failure_text(out).find("a label Matrix needs one column (item,label), got 2"), std::string::npos)
+  EXPECT_NE(failure_text(out).find(": outcomes: a label Matrix needs one column (item,label), got 2"), std::string::npos)
       << failure_text(out);
+  EXPECT_EQ(failure_text(out).find("outcomes: outcomes:"), std::string::npos) << "the port named twice";
 }
 
 TEST(OccurrenceNode, GroundTruthIsRefusedByValidation) {
