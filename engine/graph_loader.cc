@@ -199,7 +199,7 @@ class Expander {
         diag_.add(who + ": " + field + "." + kv.first.Scalar() + " must name one stream", at(kv.second));
         continue;
       }
-      out.push_back({kv.first.Scalar(), to_string(kv.second, scope, field + "." + kv.first.Scalar()), at(kv.first)});
+      out.push_back({kv.first.Scalar(), to_string(kv.second, scope, field + "." + kv.first.Scalar()), at(kv.first), nullptr});
     }
   }
 
