@@ -181,6 +181,24 @@ class ReproducingTables(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("one chapter a table", r.stderr)
 
+    def test_robustness_runs_have_a_row_each_beside_no_other_chapter(self):
+        self.doc.write_text("<!-- rob:begin -->\n<!-- rob:end -->\n")
+        summary = {"full": {"unified": {"clusters": 7, "misclassified": []}},
+                   "skewed": {"runs_by_misclassified": {"1": 1, "0": 9}},
+                   "removed": {"runs_by_misclassified": {"0": 6, "1": 4}},
+                   "concatenated": {"clusters": 4, "misclassified": ["pot"]}}
+        write_run(self.dir / "r6", summary, 11.0, graph="graphs/ch5_robustness.yaml", sets=["data=runs/ch5-seed6"])
+        text = self.run_script("--runs", "rob", str(self.dir / "r6"))
+        self.assertIn("| run | code | seed | settings | wall | all the data | (a) repeats by objects wrong | "
+                      "(b) repeats by objects wrong | (c) concatenated |", text)
+        self.assertIn("| `data=runs/ch5-seed6` | 11 s | 7 categories, 0 wrong | 0 wrong in 9, 1 wrong in 1 | "
+                      "0 wrong in 6, 1 wrong in 4 | 4 clusters, 1 wrong (pot) |", text)
+        write_run(self.dir / "c5", {"combinations": {}, "unified": {}}, 10.0, graph="graphs/ch5_multimodal.yaml")
+        r = subprocess.run([sys.executable, SCRIPT, "--runs", "rob", str(self.dir / "r6"), str(self.dir / "c5")],
+                           capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("one chapter a table", r.stderr)
+
 
 if __name__ == "__main__":
     unittest.main()
