@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "hal/wam/puck_emulator.h"
 #include "hal/wam/wam_driver.h"
+#include "tests/error_of.h"
 
 namespace grounded::hal::wam::testing {
 
@@ -83,25 +85,12 @@ struct Rig {
   }
 };
 
+using grounded::testing::error_of;  // tests/error_of.h
+
+// The message of the WamFault f throws, "(no error)" if none (another exception is not caught).
 template <typename F>
 std::string fault_of(F&& f) {
-  try {
-    f();
-  } catch (const WamFault& e) {
-    return e.what();
-  }
-  return "(no fault)";
-}
-
-// The message of whatever std::exception f throws, "(no error)" if none.
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return error_of<WamFault>(std::forward<F>(f));
 }
 
 }  // namespace grounded::hal::wam::testing

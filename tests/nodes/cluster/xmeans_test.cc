@@ -14,6 +14,7 @@
 #include "nodes/cluster/bic.h"
 #include "nodes/eval/rng.h"
 #include "tests/nodes/eval/python_peer.h"
+#include "tests/error_of.h"
 
 namespace grounded::cluster {
 namespace {
@@ -288,14 +289,9 @@ TEST(XMeans, NanNamesRowAndColumn) {
 TEST(XMeans, RefusesAValueTooLargeToSquareNamingIt) {
   Eigen::MatrixXd p = simple1();
   p(2, 0) = -1e200;
-  try {
-    xmeans(p);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "points: value -1e+200 at row 2, column 0 is too large (|v| > 1e+150: squares and sums would "
-                 "overflow); rescale the data");
-  }
+  EXPECT_EQ(grounded::testing::error_of<std::invalid_argument>([&] { xmeans(p); }),
+            "points: value -1e+200 at row 2, column 0 is too large (|v| > 1e+150: squares and sums would "
+            "overflow); rescale the data");
   p(2, 0) = 1e150;
   const XMeansResult r = xmeans(p);
   EXPECT_TRUE(std::isfinite(r.sse));

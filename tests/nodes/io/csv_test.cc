@@ -6,17 +6,13 @@
 #include <string>
 
 #include "nodes/io/csv.h"
+#include "tests/error_of.h"
 
 namespace grounded::io {
 namespace {
 
 std::string error_of(const std::string& text, bool header = true) {
-  try {
-    (void)parse_csv_table(text, "t.csv", header);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
+  return grounded::testing::error_of<std::invalid_argument>([&] { (void)parse_csv_table(text, "t.csv", header); });
 }
 
 TEST(Csv, AHeaderAndAColumnOfItemNames) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include "tests/error_of.h"
 
 namespace grounded::learn {
 namespace {
@@ -139,14 +140,9 @@ TEST(Knn, MatchesScikitLearn) {
 TEST(Pca, RefusesAValueTooLargeToSquareNamingIt) {
   Eigen::MatrixXd x = Eigen::MatrixXd::Identity(4, 3);
   x(1, 2) = 1e300;
-  try {
-    fit_pca(x);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "pca: value 1e+300 at row 1, column 2 is too large (|v| > 1e+150: squares and sums would overflow); "
-                 "rescale the data");
-  }
+  EXPECT_EQ(grounded::testing::error_of<std::invalid_argument>([&] { fit_pca(x); }),
+            "pca: value 1e+300 at row 1, column 2 is too large (|v| > 1e+150: squares and sums would overflow); "
+            "rescale the data");
   x(1, 2) = 1e150;
   const PcaModel m = fit_pca(x);
   EXPECT_TRUE(m.components.allFinite());

@@ -1,4 +1,5 @@
 #include "nodes/numeric/matrix_checks.h"
+#include "tests/error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -11,20 +12,15 @@ namespace grounded::numeric {
 namespace {
 
 std::string message(const Eigen::MatrixXd& m) {
-  try {
-    require_usable(m, "points");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
+  return grounded::testing::error_of<std::invalid_argument>([&] { require_usable(m, "points"); });
 }
 
 TEST(RequireUsable, PassesFiniteValuesUpToTheBoundAndAnEmptyMatrix) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Ones(3, 4);
   m(1, 2) = -kLargestUsable;
   m(2, 3) = kLargestUsable;
-  EXPECT_EQ(message(m), "no error");
-  EXPECT_EQ(message(Eigen::MatrixXd(0, 4)), "no error");
+  EXPECT_EQ(message(m), "(no error)");
+  EXPECT_EQ(message(Eigen::MatrixXd(0, 4)), "(no error)");
 }
 
 TEST(RequireUsable, NamesTheFirstBadEntryInRowOrderAndWhatIsWrongWithIt) {

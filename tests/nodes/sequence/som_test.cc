@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include "tests/error_of.h"
 
 namespace grounded::sequence {
 namespace {
@@ -131,13 +132,8 @@ TEST(Som, RejectsBadInput) {
     EXPECT_NE(std::string(e.what()).find("row 1, column 17"), std::string::npos) << e.what();
   }
   x(1, 17) = 1e200;  // finite, but its squared distance to every node would be inf
-  try {
-    train_som(x);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("value 1e+200 at row 1, column 17 is too large"), std::string::npos)
-        << e.what();
-  }
+  const std::string too_large = grounded::testing::error_of<std::invalid_argument>([&] { train_som(x); });
+  EXPECT_NE(too_large.find("value 1e+200 at row 1, column 17 is too large"), std::string::npos) << too_large;
   const SomModel m = make_som(2, 2, 2);
   EXPECT_THROW(map_columns(m, Eigen::MatrixXd::Zero(3, 4)), std::invalid_argument);
   const std::vector<Eigen::MatrixXd> ragged = {Eigen::MatrixXd::Zero(2, 3), Eigen::MatrixXd::Zero(3, 3)};
