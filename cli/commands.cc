@@ -1,6 +1,7 @@
 #include "cli/commands.h"
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +16,7 @@
 #include "engine/progress_display.h"
 #include "engine/record_log_scan.h"
 #include "engine/registry.h"
+#include "engine/results_diff.h"
 #include "engine/run_profile.h"
 #include "engine/suggest.h"
 #include "engine/version.h"
@@ -58,6 +60,36 @@ bool parse_load_options(const std::vector<std::string>& sets, const std::optiona
 }
 
 void print(const Diagnostics& d) { std::cerr << d.to_string(); }
+
+// A number of zero or more, refused in words (CLI11's NonNegativeNumber prints its range as
+// "0.000000 to 1797693134862315708145...").
+const CLI::Validator non_negative(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(v >= 0) || !std::isfinite(v)) return "expected a number of 0 or more";
+      return {};
+    },
+    "NUMBER >= 0");
+
+// A finished run's results.json, given its folder or the file; nullopt after printing why.
+std::optional<nlohmann::json> read_results(const std::string& run_path) {
+  std::filesystem::path path = run_path;
+  if (std::filesystem::is_directory(path)) path /= "results.json";
+  std::ifstream in(path);
+  if (!in) {
+    std::cerr << path.string() << ": error: cannot read it (a run folder or its results.json)\n";
+    return std::nullopt;
+  }
+  try {
+    nlohmann::json results = nlohmann::json::parse(in);
+    if (results.is_object() && results.contains("results")) return results;
+    std::cerr << path.string() << ": error: not a run's results (no \"results\" object at the top)\n";
+  } catch (const nlohmann::json::parse_error& e) {
+    std::cerr << path.string() << ": error: not JSON: " << e.what() << "\n";
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -145,8 +177,19 @@ void Commands::add_to(CLI::App& app) {
       app.add_subcommand("profile", "where a finished run's time went: wall and CPU seconds per node");
   profile_cmd->add_option("run", run_path, "run folder (the --out of grounded run) or its results.json")->required();
   profile_cmd->add_option("--min-seconds", profile_min_seconds, "nodes under this wall time are counted in one line")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative);
   profile_cmd->callback([this] { show_profile(); });
+
+  auto* diff_cmd = app.add_subcommand(
+      "diff", "compare two finished runs' results, provenance aside: exit 0 if the same, 1 if not, 2 on error");
+  diff_cmd->add_option("first", run_path, "run folder or its results.json")->required();
+  diff_cmd->add_option("second", other_run_path, "run folder or its results.json")->required();
+  diff_cmd->add_option("--rel", diff_relative,
+                       "numbers count as the same within this fraction of the larger (default 0: exactly)")
+      ->check(non_negative);
+  diff_cmd->add_option("--abs", diff_absolute, "... or within this much (default 0)")->check(non_negative);
+  diff_cmd->add_option("--max", diff_max, "differences shown, at most (0: all)")->check(CLI::Range(0, 1 << 30));
+  diff_cmd->callback([this] { diff(); });
 }
 
 bool Commands::load_plugins() {
@@ -234,38 +277,60 @@ void Commands::run(bool replay) {
 }
 
 void Commands::show_profile() {
-  std::filesystem::path path = run_path;
-  if (std::filesystem::is_directory(path)) path /= "results.json";
-  std::ifstream in(path);
-  if (!in) {
-    std::cerr << path.string() << ": error: cannot read it (a run folder or its results.json)\n";
+  const auto results = read_results(run_path);
+  if (!results) {
     exit_code = 2;
     return;
   }
   try {
-    std::cout << format_profile(nlohmann::json::parse(in), profile_min_seconds);
-  } catch (const std::exception& e) {  // not JSON, or not a run's results
-    std::cerr << path.string() << ": error: " << e.what() << "\n";
+    std::cout << format_profile(*results, profile_min_seconds);
+  } catch (const std::exception& e) {  // a run's results without the provenance the table needs
+    std::cerr << run_path << ": error: " << e.what() << "\n";
     exit_code = 2;
   }
 }
 
-void Commands::validate() {
-  if (!load_plugins()) return;
-  LoadOptions load;
-  if (!parse_load_options(sets, seed, load)) {
+void Commands::diff() {
+  const auto first = read_results(run_path), second = read_results(other_run_path);
+  if (!first || !second) {
     exit_code = 2;
     return;
   }
+  bool more = false;
+  const auto found = diff_results(*first, *second, {diff_relative, diff_absolute}, std::size_t(diff_max), &more);
+  for (const auto& d : found) {
+    std::cout << d.path << ": " << d.first << " vs " << d.second;
+    if (d.why == "type") std::cout << " (not the same type)";
+    if (d.why == "tolerance") std::cout << " (beyond the tolerance)";
+    std::cout << "\n";
+  }
+  if (more) std::cout << "... and more (--max " << diff_max << " shown)\n";
+  const std::string runs = run_path + " and " + other_run_path;
+  if (found.empty()) std::cout << runs << ": the same results (provenance not compared)\n";
+  else std::cout << runs << ": " << (more ? "more than " : "") << found.size()
+                 << (found.size() == 1 ? " difference" : " differences") << " (provenance not compared)\n";
+  exit_code = found.empty() ? 0 : 1;
+}
+
+std::optional<ValidatedGraph> Commands::load_graph(bool count_errors) {
+  exit_code = 2;  // until the graph is loaded
+  if (!load_plugins()) return std::nullopt;
+  LoadOptions load;
+  if (!parse_load_options(sets, seed, load)) return std::nullopt;
   Diagnostics d;
-  const ValidatedGraph g = load_and_validate(graph, load, d);
+  ValidatedGraph g = load_and_validate(graph, load, d);
   if (!d.ok()) {
     print(d);
-    std::cerr << d.errors().size() << (d.errors().size() == 1 ? " error\n" : " errors\n");
-    exit_code = 2;
-    return;
+    if (count_errors) std::cerr << d.errors().size() << (d.errors().size() == 1 ? " error\n" : " errors\n");
+    return std::nullopt;
   }
-  std::cout << graph << ": ok (" << g.nodes.size() << " nodes, " << g.streams.size() << " streams)\n";
+  exit_code = 0;
+  return g;
+}
+
+void Commands::validate() {
+  if (const auto g = load_graph(/*count_errors=*/true))
+    std::cout << graph << ": ok (" << g->nodes.size() << " nodes, " << g->streams.size() << " streams)\n";
 }
 
 void Commands::nodes() {
@@ -321,20 +386,7 @@ void Commands::nodes() {
 }
 
 void Commands::dot() {
-  if (!load_plugins()) return;
-  LoadOptions load;
-  if (!parse_load_options(sets, seed, load)) {
-    exit_code = 2;
-    return;
-  }
-  Diagnostics d;
-  const ValidatedGraph g = load_and_validate(graph, load, d);
-  if (!d.ok()) {
-    print(d);
-    exit_code = 2;
-    return;
-  }
-  std::cout << graph_to_dot(g);
+  if (const auto g = load_graph(/*count_errors=*/false)) std::cout << graph_to_dot(*g);
 }
 
 void Commands::log_info() {

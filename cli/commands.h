@@ -9,6 +9,8 @@
 #include <thread>
 #include <vector>
 
+#include "engine/graph_validate.h"
+
 namespace grounded::cli {
 
 std::string version_text();
@@ -39,6 +41,9 @@ struct Commands {
   bool profile = false;           // run/replay: print the run's profile at the end
   std::string run_path;           // profile: a run folder or its results.json
   double profile_min_seconds = 0.05;
+  std::string other_run_path;     // diff: the second run
+  double diff_relative = 0, diff_absolute = 0;
+  int diff_max = 20;
 
   void run(bool replay);
   void validate();
@@ -46,7 +51,11 @@ struct Commands {
   void dot();
   void log_info();
   void show_profile();
+  void diff();
   bool load_plugins();
+  // The graph of `graph` with --plugin, --set and --seed, validated; nullopt (exit code 2) after
+  // printing every error (and, with `count_errors`, how many).
+  std::optional<ValidatedGraph> load_graph(bool count_errors);
 };
 
 }  // namespace grounded::cli

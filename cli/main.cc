@@ -1,4 +1,4 @@
-// The `grounded` command line: run, validate, nodes, dot, replay, log.
+// The `grounded` command line: run, replay, validate, nodes, dot, log, profile, diff.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>

@@ -8,7 +8,9 @@ install(TARGETS grounded_engine EXPORT groundedTargets
 # The plain data types (Matrix, Labels, ...) as a header-only target.
 set_target_properties(grounded_data PROPERTIES EXPORT_NAME data)
 install(TARGETS grounded_data EXPORT groundedTargets)
-install(TARGETS grounded RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The CLI as grounded::grounded, so a project's tests can run graphs and compare their results
+# (examples/plugin: add_test(COMMAND grounded::grounded run ...)).
+install(TARGETS grounded EXPORT groundedTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS grounded_nodes LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/grounded/engine
   FILES_MATCHING PATTERN "*.h" PATTERN "runtime.h" EXCLUDE PATTERN "replay_source.h" EXCLUDE)

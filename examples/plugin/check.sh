@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs grounded from BUILD into a prefix, builds this plugin against it
-# with find_package(grounded), and runs a graph that uses the plugin's node.
+# with find_package(grounded), runs a graph that uses the plugin's node, and
+# runs the plugin project's own test (its results against expected/).
 # Usage: check.sh BUILD_DIR WORK_DIR
 set -euo pipefail
 build="$1"
@@ -25,3 +26,6 @@ for got, src in zip(scaled, rows):
     assert all(abs(g - 10 * s) < 1e-9 for g, s in zip(got, src)), (got, src)
 print("plugin example ok: 150 rows scaled by 10")
 PY
+ctest --test-dir "$work/build" --output-on-failure >"$work/ctest.txt" ||
+  { cat "$work/ctest.txt"; exit 1; }
+grep -q '100% tests passed, 0 tests failed out of 2' "$work/ctest.txt" || { cat "$work/ctest.txt"; exit 1; }

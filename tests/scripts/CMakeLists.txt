@@ -34,3 +34,8 @@ add_test(NAME GroundedRun.AnInterruptKeepsWhatWasRecordedAndSaysSo
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_interrupt_test.sh $<TARGET_FILE:grounded>
                  ${PROJECT_SOURCE_DIR}/graphs/ch6_dependency.yaml ${PROJECT_BINARY_DIR}/test-tmp/grounded-interrupt)
 set_tests_properties(GroundedRun.AnInterruptKeepsWhatWasRecordedAndSaysSo PROPERTIES LABELS graph TIMEOUT 600)
+# `grounded diff`: the same results across thread counts and on replay; changes named by path.
+add_test(NAME GroundedDiff.TellsTheSameResultsFromChangedOnes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grounded_diff_test.sh $<TARGET_FILE:grounded>
+                 ${PROJECT_SOURCE_DIR}/graphs/quickstart.yaml ${PROJECT_BINARY_DIR}/test-tmp/grounded-diff)
+set_tests_properties(GroundedDiff.TellsTheSameResultsFromChangedOnes PROPERTIES LABELS unit)
