@@ -199,6 +199,44 @@ class ReproducingTables(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("one chapter a table", r.stderr)
 
+    def test_targets_count_one_run_per_seed_at_the_graphs_defaults(self):
+        self.doc.write_text("<!-- targets:begin -->\n<!-- targets:end -->\n<!-- s5:begin -->\n<!-- s5:end -->\n"
+                            "<!-- s6:begin -->\n<!-- s6:end -->\n")
+        combination = {"information_gain": 1.0, "baseline_mean": 0.1, "baseline_sd": 0.1}
+        def ch5(novel, above, wrong=()):
+            combinations = {f"c{i}": dict(combination, information_gain=1.0 if i < above else 0.1) for i in range(12)}
+            return {"combinations": combinations, "novel_correct": novel, "novel_total": 30,
+                    "unified": {"k": 2, "misclassified": list(wrong), "information_gain": 0.8 if wrong else 1.0}}
+        graph = "graphs/ch5_multimodal.yaml"
+        write_run(self.dir / "a0", ch5(28, 8), 2500.0, graph=graph, seed=0)
+        write_run(self.dir / "a1", ch5(30, 6, ["pot"]), 800.0, graph=graph, seed=1, sets=["seed=1"])
+        write_run(self.dir / "b1", ch5(30, 9), 3000.0, graph=graph, seed=1)  # seed 1's second row: left out
+        write_run(self.dir / "q0", ch5(30, 9), 60.0, graph=graph, seed=0, sets=["trials=2"])  # not the study
+        write_run(self.dir / "k0", ch5(29, 7), 2000.0, graph=graph, seed=2, sets=["categories_max=4"])  # = default
+        write_run(self.dir / "c6", CH6, 700.0, graph="graphs/ch6_dependency.yaml", seed=3)
+        runs = [str(self.dir / n) for n in ("a0", "a1", "b1", "q0", "k0")]
+        text = self.run_script("--runs", "s5", *runs, "--runs", "s6", str(self.dir / "c6"),
+                               "--targets", "s5", "s6")
+        table = text[text.index("<!-- targets:begin -->"):text.index("<!-- targets:end -->")]
+        self.assertIn("| 5 | >= 7 of 12 combinations above their baseline | 7 of 12 | 2 of 3 (seeds 0, 2) | 6-8 |",
+                      table)
+        self.assertIn("| 5 | unified: <= 1 wrong | 1 wrong | 3 of 3 | 0-1 |", table)
+        self.assertIn("| 5 | unified: IG >= 0.75 | about 0.75 | 3 of 3 | 0.80-1.00 |", table)
+        self.assertIn("| 5 | novel objects >= 29 of 30 | 29 of 30 | 2 of 3 (seeds 1, 2) | 28-30 |", table)
+        self.assertIn("| 5 | the full study in under 15 minutes on 2 cores | – | 1 of 3 (seeds 1) | 800-2500 s |",
+                      table)
+        self.assertIn("| 6 | <= 1 wrong | 1 wrong | 1 of 1 | 1 |", table)
+        self.assertNotIn("| 4 |", table)  # no chapter-4 table named
+        # Without --write there is no file to read the tables from; a group that is no seed table is refused.
+        r = subprocess.run([sys.executable, SCRIPT, "--targets", "s5"], capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("give --write FILE", r.stderr)
+        r = subprocess.run([sys.executable, SCRIPT, "--targets", "targets", "--write", str(self.doc)],
+                           capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--targets targets: not a chapter 4, 5 or 6 seed table", r.stderr)
+
+
 
 if __name__ == "__main__":
     unittest.main()
