@@ -188,6 +188,9 @@ void Commands::add_to(CLI::App& app) {
                        "numbers count as the same within this fraction of the larger (default 0: exactly)")
       ->check(non_negative);
   diff_cmd->add_option("--abs", diff_absolute, "... or within this much (default 0)")->check(non_negative);
+  diff_cmd->add_option("--only", diff_only,
+                       "compare this part alone, e.g. summary or summary.combinations[\"flip/audio\"] (repeatable)")
+      ->allow_extra_args(false);
   diff_cmd->add_option("--max", diff_max, "differences shown, at most (0: all)")->check(CLI::Range(0, 1 << 30));
   diff_cmd->callback([this] { diff(); });
 }
@@ -297,7 +300,14 @@ void Commands::diff() {
     return;
   }
   bool more = false;
-  const auto found = diff_results(*first, *second, {diff_relative, diff_absolute}, std::size_t(diff_max), &more);
+  std::vector<ResultDifference> found;
+  try {
+    found = diff_results(*first, *second, {diff_relative, diff_absolute}, std::size_t(diff_max), &more, diff_only);
+  } catch (const std::invalid_argument& e) {  // an --only that is not a path
+    std::cerr << "command line: error: --only " << e.what() << "\n";
+    exit_code = 2;
+    return;
+  }
   for (const auto& d : found) {
     std::cout << d.path << ": " << d.first << " vs " << d.second;
     if (d.why == "type") std::cout << " (not the same type)";
@@ -305,7 +315,8 @@ void Commands::diff() {
     std::cout << "\n";
   }
   if (more) std::cout << "... and more (--max " << diff_max << " shown)\n";
-  const std::string runs = run_path + " and " + other_run_path;
+  std::string runs = run_path + " and " + other_run_path;
+  for (std::size_t i = 0; i < diff_only.size(); ++i) runs += (i == 0 ? ", only " : ", ") + diff_only[i];
   if (found.empty()) std::cout << runs << ": the same results (provenance not compared)\n";
   else std::cout << runs << ": " << (more ? "more than " : "") << found.size()
                  << (found.size() == 1 ? " difference" : " differences") << " (provenance not compared)\n";

@@ -44,6 +44,7 @@ struct Commands {
   std::string other_run_path;     // diff: the second run
   double diff_relative = 0, diff_absolute = 0;
   int diff_max = 20;
+  std::vector<std::string> diff_only;  // diff: compare these parts alone
 
   void run(bool replay);
   void validate();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <stdexcept>
 
 #include "engine/graph_runner.h"
 
@@ -31,6 +32,9 @@ bool whole_number(const json& v) { return v.is_number_integer(); }  // signed or
 class Differ {
  public:
   Differ(const DiffTolerance& tolerance, std::size_t limit) : tolerance_(tolerance), limit_(limit) {}
+
+  // A part that one of the two documents lacks (diff_results' `only`).
+  bool absent(const std::string& path, const json* a, const json* b) { return add_absent(path, a, b); }
 
   // False once the limit is reached (the caller stops walking).
   bool walk(const std::string& path, const json& a, const json& b) {
@@ -112,9 +116,66 @@ std::vector<ResultDifference> diff_json(const json& first, const json& second, c
 }
 
 std::vector<ResultDifference> diff_results(const json& first, const json& second, const DiffTolerance& tolerance,
-                                           std::size_t limit, bool* more) {
+                                           std::size_t limit, bool* more, const std::vector<std::string>& only) {
   auto deterministic = [](const json& r) { return r.is_object() ? strip_provenance(r) : r; };
-  return diff_json(deterministic(first), deterministic(second), tolerance, limit, more);
+  const json a = deterministic(first), b = deterministic(second);
+  if (only.empty()) return diff_json(a, b, tolerance, limit, more);
+  Differ d(tolerance, limit);
+  for (const auto& path : only) {
+    const auto pointer = parse_result_path(path);
+    if (!pointer) throw std::invalid_argument("'" + path + "' is not a path such as summary.unified or x[\"a/b\"][0]");
+    const json* part_a = a.contains(*pointer) ? &a.at(*pointer) : nullptr;
+    const json* part_b = b.contains(*pointer) ? &b.at(*pointer) : nullptr;
+    // A part in neither is a path mistyped, which must not pass for "the same".
+    if (!part_a && !part_b) throw std::invalid_argument("'" + path + "': neither run has it");
+    const bool going_on = part_a && part_b ? d.walk(path, *part_a, *part_b) : d.absent(path, part_a, part_b);
+    if (!going_on) break;
+  }
+  if (more) *more = d.more;
+  return std::move(d.found);
+}
+
+std::optional<json::json_pointer> parse_result_path(const std::string& path) {
+  std::string pointer;
+  auto add = [&](const std::string& step) {
+    pointer += '/';
+    for (char c : step) pointer += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+  };
+  std::size_t i = 0;
+  auto identifier = [&]() -> bool {
+    const std::size_t start = i;
+    while (i < path.size() && (std::isalnum(static_cast<unsigned char>(path[i])) || path[i] == '_')) ++i;
+    if (i == start || std::isdigit(static_cast<unsigned char>(path[start]))) return false;
+    add(path.substr(start, i - start));
+    return true;
+  };
+  if (path.empty() || (path[0] != '[' && !identifier())) return std::nullopt;
+  while (i < path.size()) {
+    if (path[i] == '.') {
+      ++i;
+      if (!identifier()) return std::nullopt;
+    } else if (path[i] == '[' && i + 1 < path.size() && path[i + 1] == '"') {
+      std::size_t end = i + 2;  // the closing quote: past every backslash-escaped character
+      while (end < path.size() && path[end] != '"') end += path[end] == '\\' ? 2 : 1;
+      if (end + 1 >= path.size() || path[end + 1] != ']') return std::nullopt;
+      try {
+        add(json::parse(path.substr(i + 1, end - i)).get<std::string>());
+      } catch (const json::exception&) {
+        return std::nullopt;
+      }
+      i = end + 2;
+    } else if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      const std::string digits = close == std::string::npos ? "" : path.substr(i + 1, close - i - 1);
+      if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+        return std::nullopt;
+      add(digits);
+      i = close + 1;
+    } else {
+      return std::nullopt;
+    }
+  }
+  return json::json_pointer(pointer);
 }
 
 }  // namespace grounded

@@ -4,6 +4,7 @@
 // versions) differs between any two runs and is never compared.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,14 +40,21 @@ std::vector<ResultDifference> diff_json(const nlohmann::json& first, const nlohm
                                         const DiffTolerance& tolerance = {}, std::size_t limit = 0,
                                         bool* more = nullptr);
 
-// As diff_json on two results.json objects without their provenance.
+// As diff_json on two results.json objects without their provenance; with `only` (paths in the
+// notation below), on those parts alone, each reported by its full path. A part that one run
+// lacks is one "absent" difference; one that neither has, or a path that is not one, throws
+// std::invalid_argument.
 std::vector<ResultDifference> diff_results(const nlohmann::json& first, const nlohmann::json& second,
                                            const DiffTolerance& tolerance = {}, std::size_t limit = 0,
-                                           bool* more = nullptr);
+                                           bool* more = nullptr, const std::vector<std::string>& only = {});
 
 // The path notation of ResultDifference::path for one more step: `.name` for a key that is a C
 // identifier, `["key"]` (JSON-escaped) for any other, `[i]` for an array index.
 std::string path_with_key(const std::string& path, const std::string& key);
 std::string path_with_index(const std::string& path, std::size_t index);
+
+// A path in that notation (`summary.unified`, `results.x["a/b"][0]`) as a JSON pointer; nullopt
+// if it is not one.
+std::optional<nlohmann::json::json_pointer> parse_result_path(const std::string& path);
 
 }  // namespace grounded

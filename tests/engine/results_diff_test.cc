@@ -104,5 +104,40 @@ TEST(ResultsDiff, ProvenanceIsNeverCompared) {
   EXPECT_EQ(describe(diff_results(a, c)), "results.n: 1 vs 2 (value)\n");
 }
 
+TEST(ResultsDiff, OnlyThePartsAskedForAreCompared) {
+  const json a = json::parse(R"({"summary": {"novel_correct": 28, "combinations": {"flip/audio": {"clusters": 2}}},
+                                 "results": {"x": [1, 2]}})");
+  const json b = json::parse(R"({"summary": {"novel_correct": 29, "combinations": {"flip/audio": {"clusters": 3}}},
+                                 "results": {"x": [1, 5]}})");
+  EXPECT_EQ(describe(diff_results(a, b, {}, 0, nullptr, {"summary.combinations[\"flip/audio\"]"})),
+            "summary.combinations[\"flip/audio\"].clusters: 2 vs 3 (value)\n");
+  EXPECT_EQ(describe(diff_results(a, b, {}, 0, nullptr, {"results.x[1]", "summary.novel_correct"})),
+            "results.x[1]: 2 vs 5 (value)\nsummary.novel_correct: 28 vs 29 (value)\n");
+  EXPECT_TRUE(diff_results(a, b, {}, 0, nullptr, {"results.x[0]"}).empty());
+  // A part in one run only is one difference; one in neither is a mistyped path, an error.
+  const json c = json::parse(R"({"summary": {}})");
+  EXPECT_EQ(describe(diff_results(a, c, {}, 0, nullptr, {"summary.novel_correct"})),
+            "summary.novel_correct: 28 vs (absent) (absent)\n");
+  EXPECT_THROW(diff_results(a, c, {}, 0, nullptr, {"summary.gone"}), std::invalid_argument);
+  // The limit holds across the parts.
+  bool more = false;
+  EXPECT_EQ(diff_results(a, b, {}, 1, &more, {"results", "summary"}).size(), 1u);
+  EXPECT_TRUE(more);
+  EXPECT_THROW(diff_results(a, b, {}, 0, nullptr, {"summary..x"}), std::invalid_argument);
+}
+
+TEST(ResultsDiff, PathsParseAsTheyArePrinted) {
+  EXPECT_EQ(parse_result_path("summary")->to_string(), "/summary");
+  EXPECT_EQ(parse_result_path("summary.unified.k")->to_string(), "/summary/unified/k");
+  EXPECT_EQ(parse_result_path("s[\"drop_block/audio\"].clusters[12]")->to_string(), "/s/drop_block~1audio/clusters/12");
+  EXPECT_EQ(parse_result_path("[\"a~b\"]")->to_string(), "/a~0b");
+  EXPECT_EQ(parse_result_path("s[\"say \\\"hi\\\"]\"]")->to_string(), "/s/say \"hi\"]");
+  // Every path the diff prints reads back to where it points.
+  const std::string printed = path_with_index(path_with_key(path_with_key("", "s"), "x.y/z"), 3);
+  EXPECT_EQ(parse_result_path(printed)->to_string(), "/s/x.y~1z/3");
+  for (const char* bad : {"", ".a", "a.", "a..b", "1a", "a[", "a[]", "a[x]", "a[-1]", "a[\"b\"", "a[\"b]", "a b", "a.[0]"})
+    EXPECT_FALSE(parse_result_path(bad)) << bad;
+}
+
 }  // namespace
 }  // namespace grounded

@@ -46,6 +46,16 @@ status=0; "$grounded" diff one changed --max 1 >stdout || status=$?
 expect 1 stdout "... and more (--max 1 shown)"
 expect 1 stdout "one and changed: more than 1 difference (provenance not compared)"
 
+# --only compares the parts named alone; a part neither run has is an error, not "the same".
+status=0; "$grounded" diff one changed --only results.xmeans >stdout || status=$?
+expect 1 stdout "one and changed, only results.xmeans: 1 difference (provenance not compared)"
+status=0; "$grounded" diff one changed --only 'results.labels.labels[3]' >stdout || status=$?
+expect 0 stdout "one and changed, only results.labels.labels[3]: the same results (provenance not compared)"
+status=0; "$grounded" diff one changed --only results.xmeans.nope >stdout 2>stderr || status=$?
+expect 2 stderr "command line: error: --only 'results.xmeans.nope': neither run has it"
+status=0; "$grounded" diff one changed --only 'results..x' >stdout 2>stderr || status=$?
+expect 2 stderr "command line: error: --only 'results..x' is not a path such as summary.unified or x[\"a/b\"][0]"
+
 # Not runs: exit 2, naming the file.
 status=0; "$grounded" diff one missing >stdout 2>stderr || status=$?
 expect 2 stderr "missing: error: cannot read it (a run folder or its results.json)"
