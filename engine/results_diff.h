@@ -15,8 +15,8 @@ namespace grounded {
 // How far two numbers may be apart and still count as the same: |a - b| <= absolute + relative *
 // max(|a|, |b|). The default, zero, asks for the same value (what a rerun on this machine gives;
 // another CPU or libm may move the last bits of a float, and a tolerance allows for that).
-// Whole numbers stored as integers are always compared exactly: they are counts, names' indices,
-// labels.
+// Numbers stored as integers are always compared exactly: they are labels, category numbers and
+// most counts.
 struct DiffTolerance {
   double relative = 0;
   double absolute = 0;
