@@ -42,7 +42,11 @@ def at_defaults(settings, defaults):
         return True
     for item in re.findall(r"`([^`]*)`", settings):
         name, _, value = item.partition("=")
-        if name not in defaults or yaml.safe_load(value) != defaults[name]:
+        try:
+            given = yaml.safe_load(value)
+        except yaml.YAMLError:  # not a value the graph could have had as its default
+            return False
+        if name not in defaults or given != defaults[name]:
             return False
     return True
 
@@ -53,7 +57,7 @@ def one_row_per_seed(rows, chapter):
     for row in rows:
         if at_defaults(row["settings"], defaults) and row["seed"] not in chosen:
             chosen[row["seed"]] = row
-    return sorted(chosen.values(), key=lambda r: int(r["seed"]))
+    return sorted(chosen.values(), key=lambda r: (not r["seed"].isdigit(), int(r["seed"]) if r["seed"].isdigit() else 0))
 
 
 def leading_int(cell):

@@ -135,7 +135,8 @@ TEST(ResultsDiff, PathsParseAsTheyArePrinted) {
   // Every path the diff prints reads back to where it points.
   const std::string printed = path_with_index(path_with_key(path_with_key("", "s"), "x.y/z"), 3);
   EXPECT_EQ(parse_result_path(printed)->to_string(), "/s/x.y~1z/3");
-  for (const char* bad : {"", ".a", "a.", "a..b", "1a", "a[", "a[]", "a[x]", "a[-1]", "a[\"b\"", "a[\"b]", "a b", "a.[0]"})
+  for (const char* bad :
+       {"", ".a", "a.", "a..b", "1a", "a[", "a[]", "a[x]", "a[-1]", "a[\"b\"", "a[\"b]", "a b", "a.[0]"})
     EXPECT_FALSE(parse_result_path(bad)) << bad;
 }
 
