@@ -33,9 +33,6 @@ class Differ {
  public:
   Differ(const DiffTolerance& tolerance, std::size_t limit) : tolerance_(tolerance), limit_(limit) {}
 
-  // A part that one of the two documents lacks (diff_results' `only`).
-  bool absent(const std::string& path, const json* a, const json* b) { return add_absent(path, a, b); }
-
   // False once the limit is reached (the caller stops walking).
   bool walk(const std::string& path, const json& a, const json& b) {
     if (a.is_object() && b.is_object()) return walk_objects(path, a, b);
@@ -48,6 +45,11 @@ class Differ {
     }
     if (a.type() != b.type()) return add(path, a, b, "type");
     return a == b || add(path, a, b, "value");
+  }
+
+  // A key, or a part asked for by diff_results' `only`, that one of the two documents lacks.
+  bool add_absent(const std::string& path, const json* a, const json* b) {
+    return record({path, a ? shown(*a) : "(absent)", b ? shown(*b) : "(absent)", "absent"});
   }
 
   std::vector<ResultDifference> found;
@@ -72,10 +74,6 @@ class Differ {
     for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
       if (!walk(path_with_index(path, i), a[i], b[i])) return false;
     return true;
-  }
-
-  bool add_absent(const std::string& path, const json* a, const json* b) {
-    return record({path, a ? shown(*a) : "(absent)", b ? shown(*b) : "(absent)", "absent"});
   }
 
   bool add(const std::string& path, const json& a, const json& b, const char* why) {
@@ -128,7 +126,7 @@ std::vector<ResultDifference> diff_results(const json& first, const json& second
     const json* part_b = b.contains(*pointer) ? &b.at(*pointer) : nullptr;
     // A part in neither is a path mistyped, which must not pass for "the same".
     if (!part_a && !part_b) throw std::invalid_argument("'" + path + "': neither run has it");
-    const bool going_on = part_a && part_b ? d.walk(path, *part_a, *part_b) : d.absent(path, part_a, part_b);
+    const bool going_on = part_a && part_b ? d.walk(path, *part_a, *part_b) : d.add_absent(path, part_a, part_b);
     if (!going_on) break;
   }
   if (more) *more = d.more;

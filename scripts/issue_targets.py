@@ -57,7 +57,9 @@ def one_row_per_seed(rows, chapter):
     for row in rows:
         if at_defaults(row["settings"], defaults) and row["seed"] not in chosen:
             chosen[row["seed"]] = row
-    return sorted(chosen.values(), key=lambda r: (not r["seed"].isdigit(), int(r["seed"]) if r["seed"].isdigit() else 0))
+    def seed_order(row):  # by seed, a row without one last
+        return (0, int(row["seed"])) if row["seed"].isdigit() else (1, 0)
+    return sorted(chosen.values(), key=seed_order)
 
 
 def leading_int(cell):
@@ -115,14 +117,3 @@ def targets_table(chapter_rows):
             "the graph's defaults, so at the thesis's trial counts. Wall times as that table has them.", ""]
     return "\n".join(out)
 
-
-def chapter_of_columns(rows):
-    """A seed table's chapter, told by its columns (scripts/reproducing-tables' RUNS_COLUMNS)."""
-    columns = set(rows[0]) if rows else set()
-    if "outcome classes" in columns:
-        return "4"
-    if "above baseline" in columns:
-        return "5"
-    if "trials with >= 20 3-edge windows: containers / non-containers" in columns:
-        return "6"
-    return None

@@ -98,12 +98,8 @@ TEST(Bic, ZeroVarianceChildrenScoreInfinity) {
 TEST(Bic, ParsesVariantNames) {
   EXPECT_EQ(parse_bic_variant("pelleg_moore"), BicVariant::pelleg_moore);
   EXPECT_EQ(parse_bic_variant("pyclustering"), BicVariant::pyclustering);
-  try {
-    parse_bic_variant("weka");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("bic: unknown variant 'weka'"), std::string::npos);
-  }
+  const std::string unknown = grounded::testing::error_of<std::invalid_argument>([] { parse_bic_variant("weka"); });
+  EXPECT_NE(unknown.find("bic: unknown variant 'weka'"), std::string::npos) << unknown;
 }
 
 class XMeansBoth : public ::testing::TestWithParam<BicVariant> {};
@@ -276,12 +272,7 @@ TEST(XMeans, EmptyClusterIsDropped) {
 TEST(XMeans, NanNamesRowAndColumn) {
   Eigen::MatrixXd p = simple1();
   p(3, 1) = std::numeric_limits<double>::quiet_NaN();
-  try {
-    xmeans(p);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "points: NaN at row 3, column 1");
-  }
+  EXPECT_EQ(grounded::testing::error_of<std::invalid_argument>([&] { xmeans(p); }), "points: NaN at row 3, column 1");
 }
 
 // A finite value whose square overflows would give inf distances and then NaN centres, labels

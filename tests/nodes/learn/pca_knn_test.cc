@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+
 #include "tests/error_of.h"
 
 namespace grounded::learn {
@@ -69,12 +70,8 @@ TEST(Pca, RejectsBadInput) {
   EXPECT_THROW(fit_pca(Eigen::MatrixXd::Zero(4, 3), {0, 1.5}), std::invalid_argument);
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(4, 3);
   x(2, 1) = NAN;
-  try {
-    fit_pca(x);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("row 2, column 1"), std::string::npos) << e.what();
-  }
+  const std::string nan = grounded::testing::error_of<std::invalid_argument>([&] { fit_pca(x); });
+  EXPECT_NE(nan.find("row 2, column 1"), std::string::npos) << nan;
   EXPECT_THROW(pca_transform(fit_pca(Eigen::MatrixXd::Identity(4, 3)), Eigen::MatrixXd::Zero(2, 2)),
                std::invalid_argument);
 }

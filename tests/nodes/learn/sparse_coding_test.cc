@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+
 #include "tests/error_of.h"
 
 namespace grounded::learn {
@@ -196,12 +197,8 @@ TEST(SparseCoding, RejectsBadInput) {
   EXPECT_THROW(train_sparse_coding(Eigen::MatrixXd::Ones(3, 4), opt), std::invalid_argument);
   Eigen::MatrixXd x = Eigen::MatrixXd::Ones(3, 4);
   x(2, 3) = NAN;
-  try {
-    train_sparse_coding(x);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("row 2, column 3"), std::string::npos) << e.what();
-  }
+  const std::string nan = grounded::testing::error_of<std::invalid_argument>([&] { train_sparse_coding(x); });
+  EXPECT_NE(nan.find("row 2, column 3"), std::string::npos) << nan;
   x(2, 3) = 1e200;  // finite, but its square is not: refused rather than coded as NaN
   const std::string too_large = grounded::testing::error_of<std::invalid_argument>([&] { train_sparse_coding(x); });
   EXPECT_NE(too_large.find("value 1e+200 at row 2, column 3 is too large"), std::string::npos) << too_large;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+
 #include "tests/error_of.h"
 
 namespace grounded::sequence {
@@ -125,12 +126,8 @@ TEST(Som, RejectsBadInput) {
   EXPECT_THROW(train_som(x, opt), std::invalid_argument);
   EXPECT_THROW(train_som(Eigen::MatrixXd(2, 0)), std::invalid_argument);
   x(1, 17) = NAN;
-  try {
-    train_som(x);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("row 1, column 17"), std::string::npos) << e.what();
-  }
+  const std::string nan = grounded::testing::error_of<std::invalid_argument>([&] { train_som(x); });
+  EXPECT_NE(nan.find("row 1, column 17"), std::string::npos) << nan;
   x(1, 17) = 1e200;  // finite, but its squared distance to every node would be inf
   const std::string too_large = grounded::testing::error_of<std::invalid_argument>([&] { train_som(x); });
   EXPECT_NE(too_large.find("value 1e+200 at row 1, column 17 is too large"), std::string::npos) << too_large;
